@@ -31,8 +31,6 @@ option(LB_BUILD_BENCHMARKS "Build the benchmark executables (Google Benchmark)" 
 option(LB_BUILD_FUZZERS "Build libFuzzer targets fuzz_<name> (needs clang-14)" OFF)
 option(LB_ENABLE_SANITIZERS "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(LB_WERROR "Treat compiler warnings as errors" OFF)
-set(LB_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Directory of the shared real recordings (tests skip what is missing)")
 
 include(LidarBenchCompiler)
 include(LidarBenchDependencies)
@@ -67,7 +65,7 @@ add_subdirectory(packaging)
 message(STATUS "")
 message(STATUS "LidarBench ${PROJECT_VERSION} configuration:")
 foreach(opt LB_BUILD_TESTS LB_BUILD_GUI LB_BUILD_RENDER LB_BUILD_BENCHMARKS LB_BUILD_FUZZERS
-            LB_ENABLE_SANITIZERS LB_WERROR LB_SHARED_DATA_DIR CMAKE_BUILD_TYPE CMAKE_CXX_COMPILER_LAUNCHER)
+            LB_ENABLE_SANITIZERS LB_WERROR CMAKE_BUILD_TYPE CMAKE_CXX_COMPILER_LAUNCHER)
   message(STATUS "  ${opt} = ${${opt}}")
 endforeach()
 message(STATUS "")

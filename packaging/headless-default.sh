@@ -21,8 +21,8 @@ if "$cli" plugins | grep 'idler\.density' >/dev/null; then
 fi
 source="sim:conveyor"
 if ! "$cli" render "$source" --out "$out/probe.png" --size 64x48 >/dev/null 2>&1; then
-  # The simulator is not in this build: fall back to a real scan when the shared data is there.
-  data="${LB_SHARED_DATA_DIR:-$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/shared/data}"
+  # The simulator is not in this build: fall back to the real KITTI scan in tests/data.
+  data="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/data"
   source="$data/kitti/patchworkpp_000000.bin"
   frames=1
   [ -f "$source" ] || { echo "headless-default: sim:conveyor is not available and $source is missing" >&2; exit 1; }

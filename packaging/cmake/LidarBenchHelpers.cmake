@@ -93,7 +93,7 @@ function(lb_add_qt_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
-  set(env "LB_SHARED_DATA_DIR=${LB_SHARED_DATA_DIR}" "LB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  set(env "LB_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
           "LB_BINARY_DIR=${CMAKE_BINARY_DIR}")
   if(NOT T_XVFB)
     # No display at all: rendering goes through OSMesa, Qt through its offscreen platform.

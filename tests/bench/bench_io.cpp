@@ -14,7 +14,7 @@
 namespace {
 
 const std::string& ahn4Path() {
-  static const std::string path = lb::test::sharedData("las/ahn4_12AN2_20.las");
+  static const std::string path = lb::test::testData("las/ahn4_12AN2_20.las");
   return path;
 }
 
@@ -31,7 +31,7 @@ const lb::Frame& ahn4Frame() {
 
 bool skipWithoutData(benchmark::State& state) {
   if (!ahn4Bytes().empty()) return false;
-  state.SkipWithError("las/ahn4_12AN2_20.las not found (set LB_SHARED_DATA_DIR)");
+  state.SkipWithError("las/ahn4_12AN2_20.las not found in tests/data");
   return true;
 }
 

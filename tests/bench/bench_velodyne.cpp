@@ -2,7 +2,7 @@
 // 1508 dual) on one core, over long streams made by looping the shared captures; and the live path's frame
 // latency at 1508 packets/s on loopback (packet arrival → frame queued), p50 and p99.
 //   build/bench/bench_velodyne --benchmark_min_time=2
-// The shared captures are found through LB_SHARED_DATA_DIR (benchmarks that need them are skipped without).
+// The real captures come from tests/data (a missing one is reported as an error of that benchmark).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -103,16 +103,16 @@ void decodeStream(benchmark::State& state, const std::vector<std::vector<uint8_t
 }
 
 void BM_DecodeVlp16Looped(benchmark::State& state) {
-  const std::string path = test::sharedData("velodyne/vlp16_one_rotation.pcap");
-  if (path.empty()) return state.SkipWithError("LB_SHARED_DATA_DIR: vlp16_one_rotation.pcap missing");
+  const std::string path = test::testData("velodyne/vlp16_one_rotation.pcap");
+  if (path.empty()) return state.SkipWithError("tests/data: vlp16_one_rotation.pcap missing");
   static const auto payloads = loopedPayloads(path, 75400);  // 100 s of VLP-16
   decodeStream(state, payloads, Model::Vlp16, kSingleRate);
 }
 BENCHMARK(BM_DecodeVlp16Looped)->Unit(benchmark::kMillisecond);
 
 void BM_DecodeHdl32eLooped(benchmark::State& state) {
-  const std::string path = test::sharedData("velodyne/hdl32e_example.pcap");
-  if (path.empty()) return state.SkipWithError("LB_SHARED_DATA_DIR: hdl32e_example.pcap missing");
+  const std::string path = test::testData("velodyne/hdl32e_example.pcap");
+  if (path.empty()) return state.SkipWithError("tests/data: hdl32e_example.pcap missing");
   static const auto payloads = loopedPayloads(path, 75400);
   decodeStream(state, payloads, Model::Hdl32e, kSingleRate);
 }
@@ -130,8 +130,8 @@ BENCHMARK(BM_DecodeVlp16DualSynthetic)->Unit(benchmark::kMillisecond);
 
 // The whole file path: libpcap, link layers, the index pass and random access to every frame.
 void BM_CaptureIndexAndReadAll(benchmark::State& state) {
-  const std::string path = test::sharedData("velodyne/vlp16_one_rotation.pcap");
-  if (path.empty()) return state.SkipWithError("LB_SHARED_DATA_DIR: vlp16_one_rotation.pcap missing");
+  const std::string path = test::testData("velodyne/vlp16_one_rotation.pcap");
+  if (path.empty()) return state.SkipWithError("tests/data: vlp16_one_rotation.pcap missing");
   const std::string longCapture =
       (std::filesystem::temp_directory_path() / "lidarbench_bench_vlp16_long.pcap").string();
   static bool written = false;

@@ -25,8 +25,9 @@ QStringList sharedFiles() {
        {"las/pdal_sample_c.las", "las/pdal_autzen_trim.las", "las/pdal_extrabytes.las",
         "las/pdal_mvk-thin.las", "las/laspy_simple1_4.las", "las/laspy_simple1_3.las",
         "las/laspy_simple1_1.las", "las/ahn4_12AN2_20.las", "kitti/patchworkpp_000000.bin"}) {
-    const std::string p = lb::test::sharedData(name);
-    if (!p.empty()) files << QString::fromStdString(p);
+    // A missing file keeps its row (as the expected path) so the test fails on it instead of skipping.
+    const std::string p = lb::test::testData(name);
+    files << QString::fromStdString(p.empty() ? lb::test::testDataDir() + "/" + name : p);
   }
   return files;
 }
@@ -47,15 +48,13 @@ class TestCliFiles : public QObject {
 
  private slots:
   void initTestCase() {
-    if (!fs::exists(lb::test::cliPath())) QSKIP("lidarbench-cli is not built");
+    QVERIFY2(fs::exists(lb::test::cliPath()), "lidarbench-cli is not built");
   }
 
   void runGroundPlugins_data() {
     QTest::addColumn<QString>("algo");
     QTest::addColumn<QString>("file");
     const QStringList files = sharedFiles();
-    // Without the shared data one empty row, so the test skips instead of fetching rows that do not exist.
-    if (files.isEmpty()) QTest::newRow("no shared data") << QString() << QString();
     for (const char* algo : {"ground.plane_ransac", "ground.z_threshold"})
       for (const QString& f : files)
         QTest::newRow(qPrintable(QString(algo) + " " + QFileInfo(f).fileName())) << QString(algo) << f;
@@ -63,7 +62,7 @@ class TestCliFiles : public QObject {
   void runGroundPlugins() {
     QFETCH(QString, algo);
     QFETCH(QString, file);
-    if (file.isEmpty()) QSKIP("the shared data (LB_SHARED_DATA_DIR) is not there");
+    QVERIFY2(QFileInfo::exists(file), qPrintable("test data missing: " + file));
     QTemporaryDir dir;
     const QString out = dir.filePath("pred");
     const auto r = lb::test::runCli({"run", algo, file, "--out", out});
@@ -83,7 +82,6 @@ class TestCliFiles : public QObject {
     QTest::addColumn<QString>("file");
     QTest::addColumn<QString>("format");
     const QStringList files = sharedFiles();
-    if (files.isEmpty()) QTest::newRow("no shared data") << QString() << QString();
     for (const QString& f : files)
       for (const char* fmt : {"pcd", "ply", "las", "bin", "csv"})
         QTest::newRow(qPrintable(QFileInfo(f).fileName() + " -> " + fmt)) << f << QString(fmt);
@@ -91,7 +89,7 @@ class TestCliFiles : public QObject {
   void convertEveryFormatAndBack() {
     QFETCH(QString, file);
     QFETCH(QString, format);
-    if (file.isEmpty()) QSKIP("the shared data (LB_SHARED_DATA_DIR) is not there");
+    QVERIFY2(QFileInfo::exists(file), qPrintable("test data missing: " + file));
     QTemporaryDir dir;
     const QString mid = dir.filePath("frame." + format);
     const QString back = dir.filePath("back." + QFileInfo(file).suffix());
@@ -117,8 +115,8 @@ class TestCliFiles : public QObject {
   }
 
   void convertToDatasetRoot() {
-    const std::string las = lb::test::sharedData("las/laspy_simple1_1.las");
-    if (las.empty()) QSKIP("shared data missing");
+    const std::string las = lb::test::testData("las/laspy_simple1_1.las");
+    if (las.empty()) QFAIL("test data missing (tests/data)");
     QTemporaryDir dir;
     const QString out = dir.filePath("ds");
     const auto r = lb::test::runCli({"convert", QString::fromStdString(las), out, "--format", "ply"});

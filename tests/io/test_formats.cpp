@@ -61,8 +61,8 @@ class TestFormats : public QObject {
  private slots:
   // ---- KITTI -------------------------------------------------------------------------------------
   void kittiOracle() {
-    const std::string path = lb::test::sharedData("kitti/patchworkpp_000000.bin");
-    if (path.empty()) QSKIP("shared KITTI data missing");
+    const std::string path = lb::test::testData("kitti/patchworkpp_000000.bin");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = readFrameFile(path);
     QCOMPARE(f.size(), size_t(124668));
     QVERIFY(std::abs(f.x[0] - 52.8979f) < 1e-4f && std::abs(f.y[0] - 0.0230f) < 1e-4f &&

@@ -1,4 +1,4 @@
-// LAS reader and writer against the oracles of ../shared/data/README.md, round trips and bad input.
+// LAS reader and writer against the oracles of tests/data/README.md, round trips and bad input.
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -132,7 +132,7 @@ const std::vector<LasOracle>& lasOracles() {
 }
 
 std::vector<uint8_t> sharedBytes(const std::string& name) {
-  const std::string path = lb::test::sharedData("las/" + name);
+  const std::string path = lb::test::testData("las/" + name);
   return path.empty() ? std::vector<uint8_t>{} : readFileBytes(path);
 }
 
@@ -163,8 +163,8 @@ class TestLas : public QObject {
   void oracles() {
     QFETCH(int, index);
     const LasOracle& o = lasOracles()[size_t(index)];
-    const std::string path = lb::test::sharedData(std::string("las/") + o.file);
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData(std::string("las/") + o.file);
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = readFrameFile(path);
     const LasInfo info = parseLasInfo(readFileBytes(path), path);
     QCOMPARE(int64_t(f.size()), o.points);
@@ -204,8 +204,8 @@ class TestLas : public QObject {
   }
 
   void sampleFacts() {
-    const std::string path = lb::test::sharedData("las/pdal_sample_c.las");
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData("las/pdal_sample_c.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = readFrameFile(path);
     const LasInfo info = parseLasInfo(readFileBytes(path), path);
     QCOMPARE(info.pointDataOffset, 227u);
@@ -219,7 +219,7 @@ class TestLas : public QObject {
 
   void autzenVlrs() {
     const auto bytes = sharedBytes("pdal_autzen_trim.las");
-    if (bytes.empty()) QSKIP("shared LAS data missing");
+    if (bytes.empty()) QFAIL("test data missing (tests/data)");
     const LasInfo info = parseLasInfo(bytes, "autzen");
     const std::vector<uint16_t> ids = {34735, 34736, 34737, 2112, 2112};
     for (size_t i = 0; i < ids.size(); ++i) QCOMPARE(info.vlrs[i].recordId, ids[i]);
@@ -228,8 +228,8 @@ class TestLas : public QObject {
   }
 
   void extraBytesVlr() {
-    const std::string path = lb::test::sharedData("las/pdal_extrabytes.las");
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData("las/pdal_extrabytes.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = readFrameFile(path);
     const LasInfo info = lasInfoOf(f);
     QCOMPARE(info.vlrs.size(), size_t(1));
@@ -253,7 +253,7 @@ class TestLas : public QObject {
     QVERIFY(extra);
     QCOMPARE(extra->stride, 27u);
     // Same points as laspy_simple1_1.
-    const std::string other = lb::test::sharedData("las/laspy_simple1_1.las");
+    const std::string other = lb::test::testData("las/laspy_simple1_1.las");
     const Frame g = readFrameFile(other);
     QCOMPARE(g.size(), f.size());
     for (size_t i = 0; i < f.size(); i += 50) {
@@ -263,8 +263,8 @@ class TestLas : public QObject {
   }
 
   void ahn4MillimetresAndRgb() {
-    const std::string path = lb::test::sharedData("las/ahn4_12AN2_20.las");
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData("las/ahn4_12AN2_20.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = readFrameFile(path);
     QCOMPARE(f.origin, (Vec3d{228980, 569980, 0}));  // the header offset
     const LasInfo info = lasInfoOf(f);
@@ -309,8 +309,8 @@ class TestLas : public QObject {
   }
 
   void degenerateSimple14() {
-    const std::string path = lb::test::sharedData("las/laspy_simple1_4.las");
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData("las/laspy_simple1_4.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = readFrameFile(path);
     const LasInfo info = lasInfoOf(f);
     QCOMPARE(info.globalEncoding, uint16_t(0));
@@ -329,8 +329,8 @@ class TestLas : public QObject {
   }
 
   void simple13WrongHeaderBoundsAndWaveform() {
-    const std::string path = lb::test::sharedData("las/laspy_simple1_3.las");
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData("las/laspy_simple1_3.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     const auto bytes = readFileBytes(path);
     const LasInfo info = parseLasInfo(bytes, path);
     QCOMPARE(info.headerMin[0], -235434519.0);  // stored in raw units: never trusted
@@ -359,7 +359,7 @@ class TestLas : public QObject {
   void roundTripIsExact() {
     QFETCH(QString, file);
     const auto bytes = sharedBytes(file.toStdString());
-    if (bytes.empty()) QSKIP("shared LAS data missing");
+    if (bytes.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = parseLas(bytes, "in");
     const auto out = encodeLas(f, f.labels);
     const LasInfo a = parseLasInfo(bytes, "in"), b = parseLasInfo(out, "out");
@@ -382,8 +382,8 @@ class TestLas : public QObject {
   }
 
   void ahn4FileRoundTripIsByteIdentical() {
-    const std::string path = lb::test::sharedData("las/ahn4_12AN2_20.las");
-    if (path.empty()) QSKIP("shared LAS data missing");
+    const std::string path = lb::test::testData("las/ahn4_12AN2_20.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     QTemporaryDir dir;
     const std::string out = dir.filePath("ahn4.las").toStdString();
     const Frame f = readFrameFile(path);
@@ -393,7 +393,7 @@ class TestLas : public QObject {
 
   void editedPointsAreReencoded() {
     const auto bytes = sharedBytes("ahn4_12AN2_20.las");
-    if (bytes.empty()) QSKIP("shared LAS data missing");
+    if (bytes.empty()) QFAIL("test data missing (tests/data)");
     Frame f = parseLas(bytes, "ahn4");
     std::vector<uint32_t> labels = f.labels;
     f.x[0] += 1.0f;                        // moved by one metre
@@ -411,7 +411,7 @@ class TestLas : public QObject {
 
   void customClassMap() {
     const auto bytes = sharedBytes("ahn4_12AN2_20.las");
-    if (bytes.empty()) QSKIP("shared LAS data missing");
+    if (bytes.empty()) QFAIL("test data missing (tests/data)");
     LasClassMap map;
     map.set(26, 100);  // the custom "crane" class as a user class
     ReadOptions ro;
@@ -431,7 +431,7 @@ class TestLas : public QObject {
 
   void subsetAndExtraBytesSurvive() {
     const auto bytes = sharedBytes("pdal_extrabytes.las");
-    if (bytes.empty()) QSKIP("shared LAS data missing");
+    if (bytes.empty()) QFAIL("test data missing (tests/data)");
     const Frame f = parseLas(bytes, "eb");
     std::vector<uint32_t> pick;
     for (uint32_t i = 0; i < f.size(); i += 3) pick.push_back(i);

@@ -180,13 +180,7 @@ class TestAutosave : public QObject {
     const FrameLabels labels{{packLabel(kGround, 0), packLabel(kPowerLine, 3), packLabel(kVegetation, 0), 0},
                              {}};
     const std::string path = tmp.path().toStdString() + "/labels.las";
-    try {
-      exportLabelsAsLas(path, f, labels);
-    } catch (const Error& e) {
-      if (QString::fromUtf8(e.what()).contains(QLatin1String("not supported yet")))
-        QSKIP("LAS writing is not in this build yet");
-      throw;
-    }
+    exportLabelsAsLas(path, f, labels);
     const Frame back = readFrameFile(path);
     QVERIFY(back.has(Frame::kLabels));
     QCOMPARE(back.size(), size_t(4));

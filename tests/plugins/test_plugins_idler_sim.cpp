@@ -80,7 +80,7 @@ class TestPluginsIdlerSim : public QObject {
       try {
         src = openSource(spec);
       } catch (const Error& e) {
-        QSKIP(qPrintable(QStringLiteral("the simulator's conveyor scene is unavailable: %1").arg(e.what())));
+        QFAIL(qPrintable(QStringLiteral("the simulator's conveyor scene is unavailable: %1").arg(e.what())));
       }
       const std::optional<SensorSetup> sensor = src->sensor();
       QVERIFY(sensor.has_value());

@@ -162,8 +162,8 @@ class TestPluginsSim : public QObject {
   // hough with defaults P 0.13 (the 10 m band reaches into 30 m tree crowns), with ALS settings
   // (z_min 12, min_votes 100, delta 0.3) P 0.896 R 0.866.
   void powerlineOnAhn4Tile() {
-    const std::string path = sharedData("las/ahn4_12AN2_20.las");
-    if (path.empty()) QSKIP("las/ahn4_12AN2_20.las is not in LB_SHARED_DATA_DIR");
+    const std::string path = testData("las/ahn4_12AN2_20.las");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     std::unique_ptr<FrameSource> source;
     Frame frame;
     std::optional<FrameLabels> truth;
@@ -172,9 +172,7 @@ class TestPluginsSim : public QObject {
       frame = source->readFrame(0);
       truth = source->truth(frame);
     } catch (const Error& e) {
-      // Until the LAS reader is merged the io module says so; any other error is a failure.
-      if (!QString(e.what()).contains("not supported")) QFAIL(e.what());
-      QSKIP(qPrintable(QString("this build cannot read the LAS tile: ") + e.what()));
+      QFAIL(e.what());
     }
     QVERIFY(truth && truth->points.size() == frame.size());
     std::vector<uint16_t> cls;

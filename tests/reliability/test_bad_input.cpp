@@ -378,7 +378,7 @@ class TestBadInput : public QObject {
 
  private slots:
   void initTestCase() {
-    if (!QFileInfo::exists(QString::fromStdString(test::cliPath()))) QSKIP("lidarbench-cli is not built");
+    QVERIFY2(QFileInfo::exists(QString::fromStdString(test::cliPath())), "lidarbench-cli is not built");
   }
 
   // The limit leaves room for real work: a valid file converts under it.

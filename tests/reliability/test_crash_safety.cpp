@@ -123,7 +123,7 @@ class TestCrashSafety : public QObject {
 
  private slots:
   void initTestCase() {
-    if (!QFileInfo::exists(childPath())) QSKIP("label_save_child is not built");
+    QVERIFY2(QFileInfo::exists(childPath()), "label_save_child is not built");
   }
 
   // 100 SIGKILLs at random moments of a save loop: the label file (and the objects file) is always the

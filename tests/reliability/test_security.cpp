@@ -128,7 +128,7 @@ class TestSecurity : public QObject {
   void pluginInTheCurrentDirectoryIsNotLoaded() {
     const QString plugin =
         QString::fromStdString(test::binaryDir()) + "/tests/plugins/liblb_test_plugin_objects.so";
-    if (!QFileInfo::exists(plugin)) QSKIP("the test plugin (tests/cli) is not built");
+    QVERIFY2(QFileInfo::exists(plugin), "the test plugin (tests/cli) is not built");
     QTemporaryDir cwd;
     QVERIFY(QFile::copy(plugin, cwd.filePath("liblb_test_plugin_objects.so")));
     auto listed = [&](const QString& pluginPath) {

@@ -6,10 +6,10 @@
 
 namespace lb::test {
 
-std::string sharedData(const std::string& relative) {
-  const char* env = std::getenv("LB_SHARED_DATA_DIR");
-  const std::string base = env && *env ? env : LB_TEST_SHARED_DATA_DIR;
-  const std::string path = base + "/" + relative;
+std::string testDataDir() { return LB_TEST_DATA_DIR; }
+
+std::string testData(const std::string& relative) {
+  const std::string path = testDataDir() + "/" + relative;
   std::error_code ec;
   return std::filesystem::exists(path, ec) ? path : std::string();
 }

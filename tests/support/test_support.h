@@ -11,9 +11,10 @@
 
 namespace lb::test {
 
-// LB_SHARED_DATA_DIR (environment, then the configured default) + relative path; "" when missing so the
-// test can QSKIP with a clear reason.
-std::string sharedData(const std::string& relative);
+// The repository's test data (tests/data, see its README for origins and licences) + relative path;
+// "" when the file is missing, which every caller turns into a failure (never a skip).
+std::string testData(const std::string& relative);
+std::string testDataDir();
 std::string sourceDir();  // the repository
 std::string binaryDir();  // the build tree
 std::string cliPath();    // build/bin/lidarbench-cli

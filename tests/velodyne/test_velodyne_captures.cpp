@@ -1,4 +1,4 @@
-// The shared real captures (../shared/data/velodyne, README oracle facts) and the ScanParser JSON oracle.
+// The real captures in tests/data/velodyne (oracle facts in tests/data/README.md) and the ScanParser JSON oracle.
 #include <QFile>
 #include <QtTest>
 #include <cmath>
@@ -183,8 +183,8 @@ class TestVelodyneCaptures : public QObject {
     QFETCH(QString, model);
     QFETCH(int, dataPackets);
     QFETCH(int, positionPackets);
-    const std::string path = test::sharedData(file.toStdString());
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData(file.toStdString());
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     VelodyneCapture cap(path, DecoderOptions{});
     QCOMPARE(QString::fromStdString(std::string(modelName(cap.model()))), model);
     QCOMPARE(counterValue(cap.counters(), "data_packets"), int64_t(dataPackets));
@@ -209,8 +209,8 @@ class TestVelodyneCaptures : public QObject {
 
   // README: 7 segments at block level, with these block and non-zero return counts.
   void hdl32eSegments() {
-    const std::string path = test::sharedData("velodyne/hdl32e_example.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/hdl32e_example.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     VelodyneCapture cap(path, noRangeFilter());
     const std::vector<int64_t> blocks = {746, 1851, 1851, 1851, 1851, 1852, 510};
     const std::vector<int64_t> nonZero = {16295, 43908, 44157, 44150, 44590, 44541, 14416};
@@ -261,8 +261,8 @@ class TestVelodyneCaptures : public QObject {
     QFETCH(int, blocksAfter);
     QFETCH(int, returnsBefore);
     QFETCH(int, returnsAfter);
-    const std::string path = test::sharedData(file.toStdString());
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData(file.toStdString());
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     VelodyneCapture cap(path, noRangeFilter());
     QCOMPARE(*cap.frameCount(), int64_t(2));
     QCOMPARE(cap.frames()[0].blocks, int64_t(blocksBefore));
@@ -283,8 +283,8 @@ class TestVelodyneCaptures : public QObject {
 
   // README anomaly: product byte 0x21 (HDL-32E) on VLP-16 data → warn once, decode as VLP-16.
   void hdlLabelledVlp16DecodesAsVlp16() {
-    const std::string path = test::sharedData("velodyne/vlp16_rust_lidar_utils.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/vlp16_rust_lidar_utils.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     QTest::ignoreMessage(QtWarningMsg,
                          QRegularExpression("product byte says HDL-32E but the data has 16 channels"));
     VelodyneCapture cap(path, DecoderOptions{});
@@ -302,8 +302,8 @@ class TestVelodyneCaptures : public QObject {
   }
 
   void scanParserCounts() {
-    const std::string path = test::sharedData("velodyne/vlp16_scanparser.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/vlp16_scanparser.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     VelodyneCapture cap(path, DecoderOptions{});
     const Counters c = cap.counters();
     QCOMPARE(counterValue(c, "records"), int64_t(79));
@@ -328,9 +328,9 @@ class TestVelodyneCaptures : public QObject {
   // The blind-sector trap: 62 records interpolated across the 279° field-of-view jump; ours use the
   // previous block step there instead, so they must differ and stay next to their block.
   void scanParserOracle() {
-    const std::string pcap = test::sharedData("velodyne/vlp16_scanparser.pcap");
-    const std::string json = test::sharedData("velodyne/vlp16_scanparser.json");
-    if (pcap.empty() || json.empty()) QSKIP("shared capture missing");
+    const std::string pcap = test::testData("velodyne/vlp16_scanparser.pcap");
+    const std::string json = test::testData("velodyne/vlp16_scanparser.json");
+    if (pcap.empty() || json.empty()) QFAIL("test data missing (tests/data)");
     const std::vector<OracleRecord> oracle = readScanParser(json);
     QCOMPARE(oracle.size(), size_t(15744));
     const std::vector<RawPacket> raw = dataPayloads(pcap);
@@ -526,8 +526,8 @@ class TestVelodyneCaptures : public QObject {
   }
 
   void randomAccessMatchesSequential() {
-    const std::string path = test::sharedData("velodyne/hdl32e_example.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/hdl32e_example.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     VelodyneCapture cap(path, DecoderOptions{});
     const Frame a = cap.readFrame(4), b = cap.readFrame(1), c = cap.readFrame(4);
     QCOMPARE(a.x, c.x);
@@ -545,8 +545,8 @@ class TestVelodyneCaptures : public QObject {
   }
 
   void cutAngleMovesTheSplit() {
-    const std::string path = test::sharedData("velodyne/hdl32e_example.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/hdl32e_example.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     DecoderOptions o = noRangeFilter();
     o.cutAngleDeg = 180.0;
     VelodyneCapture cap(path, o);
@@ -558,8 +558,8 @@ class TestVelodyneCaptures : public QObject {
   }
 
   void returnModeOnSingleCaptureWarns() {
-    const std::string path = test::sharedData("velodyne/vlp16_one_rotation.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/vlp16_one_rotation.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     DecoderOptions o;
     o.returns = ReturnMode::Dual;
     QTest::ignoreMessage(QtWarningMsg, QRegularExpression("holds strongest returns only"));

@@ -30,8 +30,8 @@ class TestVelodyneCli : public QObject {
 
  private slots:
   void convertCaptureWritesDatasetRoot() {
-    const std::string path = test::sharedData("velodyne/vlp16_scanparser.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/vlp16_scanparser.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     QTemporaryDir dir;
     const QString out = dir.path() + "/ds";
     const auto r = test::runCli({"convert", QString::fromStdString(path), out, "--format", "bin"});
@@ -56,8 +56,8 @@ class TestVelodyneCli : public QObject {
   }
 
   void convertOptionsAndErrors() {
-    const std::string path = test::sharedData("velodyne/hdl32e_example.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/hdl32e_example.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     QTemporaryDir dir;
     auto r = test::runCli(
         {"convert", QString::fromStdString(path), dir.path() + "/a", "--format", "bin", "--model", "vlp64"});
@@ -97,8 +97,8 @@ class TestVelodyneCli : public QObject {
   }
 
   void recordReplayRoundTrip() {
-    const std::string path = test::sharedData("velodyne/vlp16_rust_lidar_utils.pcap");
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData("velodyne/vlp16_rust_lidar_utils.pcap");
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     QTemporaryDir dir;
     const QString recorded = dir.path() + "/rec.pcap";
     const uint16_t dataPort = freePort(), positionPort = freePort();

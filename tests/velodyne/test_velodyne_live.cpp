@@ -68,8 +68,8 @@ class TestVelodyneLive : public QObject {
   }
   void replayEqualsFile() {
     QFETCH(QString, file);
-    const std::string path = test::sharedData(file.toStdString());
-    if (path.empty()) QSKIP("shared capture missing");
+    const std::string path = test::testData(file.toStdString());
+    if (path.empty()) QFAIL("test data missing (tests/data)");
     VelodyneCapture cap(path, DecoderOptions{});
     LiveSource live(loopback());
     QVERIFY(live.boundPort() != 0);

@@ -279,8 +279,8 @@ class TestWidgetsGui : public QObject {
              QLatin1String(reg.find("idler.density") ? "idler.density" : "ground.plane_ransac"));
     if (reg.find("idler.density"))  // starts with the conveyor preset shipped in resources/presets
       QCOMPARE(w_->algorithmPanel()->values().getInt("b_i"), int64_t(6));
-    if (w_->controller()->sourceSpec() != MainWindow::defaultSource())
-      QSKIP(qPrintable(QStringLiteral("sim:conveyor is not available in this build: ") + w_->lastError()));
+    QVERIFY2(w_->controller()->sourceSpec() == MainWindow::defaultSource(),
+             qPrintable(QStringLiteral("sim:conveyor did not open: ") + w_->lastError()));
     QVERIFY(first.wait(60000) || first.count() > 0);
     QVERIFY(w_->framesShown() > 0);
     QTest::qWait(300);

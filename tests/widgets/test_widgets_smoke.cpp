@@ -52,11 +52,6 @@ class TestWidgetsSmoke : public QObject {
 
   void defaultStartReachesAFrame() {
     const Run r = runGui({});
-    if (r.err.contains(QLatin1String("default source unavailable"))) {
-      // It still started and quit cleanly; the simulator is not in this build yet.
-      QVERIFY2(r.normalExit && r.exitCode == 1, qPrintable(r.err));
-      QSKIP(qPrintable(QStringLiteral("sim:conveyor is not available in this build: ") + r.err.trimmed()));
-    }
     QVERIFY2(r.normalExit && r.exitCode == 0, qPrintable(r.err));
     QVERIFY2(r.err.contains(QLatin1String("first frame rendered")), qPrintable(r.err));
   }
