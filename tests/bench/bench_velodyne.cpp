@@ -1,13 +1,19 @@
-// Velodyne decoding throughput (packets/s, and as a multiple of real time: 754 packets/s single return,
-// 1508 dual) on one core, over long streams made by looping the shared captures; and the live path's frame
-// latency at 1508 packets/s on loopback (packet arrival → frame queued), p50 and p99.
+// Velodyne decoding throughput (packets/s, and as a multiple of the sensor's real-time packet rate: VLP-16
+// 754/s single return and 1508/s dual, HDL-32E 1808/s, VLP-32C 1507/s) on one core, over long streams made
+// by looping the shared captures or synthetic ones; and the live path's frame latency at 1508 packets/s on
+// loopback (packet arrival → frame queued), p50 and p99.
 //   build/bench/bench_velodyne --benchmark_min_time=2
+//   build/bench/bench_velodyne --digest   (a digest of the decoded output per input and setting)
 // The real captures come from tests/data (a missing one is reported as an error of that benchmark).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
 #include <filesystem>
+#include <optional>
 #include <thread>
 
 #include "lidarbench/atomic_file.h"
@@ -58,38 +64,63 @@ std::vector<std::vector<uint8_t>> loopedPayloads(const std::string& path, size_t
   return out;
 }
 
-// A synthetic VLP-16 dual-return stream (1508 packets/s) turning at 10 Hz.
-std::vector<DataPacket> syntheticDual(int packets) {
-  DataPacketWriter writer(Model::Vlp16, ReturnMode::Dual);
+// A synthetic stream turning at 10 Hz: VLP-16 dual (1508 packets/s) or any model single return. Two thirds
+// of the lasers see a second echo in dual mode; one laser in 24 sees nothing (distance 0).
+std::vector<DataPacket> syntheticStream(Model model, ReturnMode mode, int packets) {
+  DataPacketWriter writer(model, mode);
   std::vector<DataPacket> out;
-  const ModelSpec& s = modelSpec(Model::Vlp16);
+  const ModelSpec& s = modelSpec(model);
   for (int k = 0; static_cast<int>(out.size()) < packets; ++k) {
     Firing f;
     f.timeUs = 1000.0 + k * s.sequencePeriodUs;
     f.azimuthDeg = 3600e-6 * (k * s.sequencePeriodUs);
-    for (int l = 0; l < 16; ++l) {
-      f.strongest[static_cast<size_t>(l)] = {5.0 + 0.3 * l + 0.5 * std::sin(k * 0.01),
-                                             static_cast<uint8_t>(60 + l)};
-      f.last[static_cast<size_t>(l)] = {
-          (l % 3) ? 7.0 + 0.3 * l : f.strongest[static_cast<size_t>(l)].distanceM,
-          static_cast<uint8_t>((l % 3) ? 20 : 60 + l)};
+    for (int l = 0; l < s.lasers; ++l) {
+      const auto i = static_cast<size_t>(l);
+      const bool none = (l + k) % 24 == 0 && model != Model::Vlp16;
+      f.strongest[i] = {none ? 0.0 : 5.0 + 0.3 * l + 0.5 * std::sin(k * 0.01), static_cast<uint8_t>(60 + l)};
+      f.last[i] = {(l % 3) ? 7.0 + 0.3 * l : f.strongest[i].distanceM,
+                   static_cast<uint8_t>((l % 3) ? 20 : 60 + l)};
     }
     if (auto p = writer.add(f)) out.push_back(*p);
   }
   return out;
 }
+std::vector<DataPacket> syntheticDual(int packets) {
+  return syntheticStream(Model::Vlp16, ReturnMode::Dual, packets);
+}
+std::vector<std::vector<uint8_t>> payloadsOf(const std::vector<DataPacket>& packets) {
+  std::vector<std::vector<uint8_t>> out;
+  for (const DataPacket& p : packets) out.emplace_back(p.bytes.begin(), p.bytes.end());
+  return out;
+}
+
+// How the benchmark's consumer treats the frames it gets (the benchmark argument):
+//   0 drop: frees each frame at once;
+//   1 queue: keeps the last 4 frames (as a live queue or a viewer does), then frees the oldest;
+//   2 recycle: hands each frame back to the assembler once done (FrameAssembler::recycle).
+enum Consumer { kDrop = 0, kQueue = 1, kRecycle = 2 };
 
 void decodeStream(benchmark::State& state, const std::vector<std::vector<uint8_t>>& payloads, Model model,
-                  double realRate) {
+                  double realRate, ReturnMode returns = ReturnMode::Strongest) {
   DecoderOptions o;
   o.model = model;
+  o.returns = returns;
+  const auto consumer = static_cast<Consumer>(state.range(0));
   int64_t points = 0;
   for (auto _ : state) {
     FrameAssembler a(o);
     std::vector<AssembledFrame> frames;
+    std::deque<AssembledFrame> held;
     for (const auto& p : payloads) {
       a.addPacket(p, 0.0, frames);
-      frames.clear();  // consume: a real consumer takes each frame
+      for (AssembledFrame& f : frames) {
+        benchmark::DoNotOptimize(f.frame.x.data());
+        if (consumer == kRecycle) a.recycle(std::move(f));
+        if (consumer != kQueue) continue;
+        held.push_back(std::move(f));
+        if (held.size() > 4) held.pop_front();
+      }
+      frames.clear();
     }
     benchmark::DoNotOptimize(a.finish());
     for (const auto& [k, v] : a.counters())
@@ -101,6 +132,7 @@ void decodeStream(benchmark::State& state, const std::vector<std::vector<uint8_t
   state.counters["x_real_time"] = benchmark::Counter(packets / realRate, benchmark::Counter::kIsRate);
   state.counters["points_per_packet"] = static_cast<double>(points) / static_cast<double>(payloads.size());
 }
+#define LB_CONSUMERS ->ArgName("consumer")->Arg(kDrop)->Arg(kQueue)->Arg(kRecycle)
 
 void BM_DecodeVlp16Looped(benchmark::State& state) {
   const std::string path = test::testData("velodyne/vlp16_one_rotation.pcap");
@@ -108,25 +140,29 @@ void BM_DecodeVlp16Looped(benchmark::State& state) {
   static const auto payloads = loopedPayloads(path, 75400);  // 100 s of VLP-16
   decodeStream(state, payloads, Model::Vlp16, kSingleRate);
 }
-BENCHMARK(BM_DecodeVlp16Looped)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeVlp16Looped) LB_CONSUMERS->Unit(benchmark::kMillisecond);
 
 void BM_DecodeHdl32eLooped(benchmark::State& state) {
   const std::string path = test::testData("velodyne/hdl32e_example.pcap");
   if (path.empty()) return state.SkipWithError("tests/data: hdl32e_example.pcap missing");
   static const auto payloads = loopedPayloads(path, 75400);
-  decodeStream(state, payloads, Model::Hdl32e, kSingleRate);
+  decodeStream(state, payloads, Model::Hdl32e,
+               modelSpec(Model::Hdl32e).packetsPerSecond(ReturnMode::Strongest));
 }
-BENCHMARK(BM_DecodeHdl32eLooped)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeHdl32eLooped) LB_CONSUMERS->Unit(benchmark::kMillisecond);
 
 void BM_DecodeVlp16DualSynthetic(benchmark::State& state) {
-  static const auto packets = [] {
-    std::vector<std::vector<uint8_t>> out;
-    for (const DataPacket& p : syntheticDual(150800)) out.emplace_back(p.bytes.begin(), p.bytes.end());
-    return out;
-  }();
-  decodeStream(state, packets, Model::Vlp16, kDualRate);
+  static const auto packets = payloadsOf(syntheticDual(150800));            // 100 s
+  decodeStream(state, packets, Model::Vlp16, kDualRate, ReturnMode::Dual);  // both returns
 }
-BENCHMARK(BM_DecodeVlp16DualSynthetic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeVlp16DualSynthetic) LB_CONSUMERS->Unit(benchmark::kMillisecond);
+
+void BM_DecodeVlp32cSynthetic(benchmark::State& state) {
+  static const auto packets = payloadsOf(syntheticStream(Model::Vlp32c, ReturnMode::Strongest, 75400));
+  decodeStream(state, packets, Model::Vlp32c,
+               modelSpec(Model::Vlp32c).packetsPerSecond(ReturnMode::Strongest));
+}
+BENCHMARK(BM_DecodeVlp32cSynthetic) LB_CONSUMERS->Unit(benchmark::kMillisecond);
 
 // The whole file path: libpcap, link layers, the index pass and random access to every frame.
 void BM_CaptureIndexAndReadAll(benchmark::State& state) {
@@ -211,6 +247,120 @@ void BM_LiveLatencyDual1508(benchmark::State& state) {
 }
 BENCHMARK(BM_LiveLatencyDual1508)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// FNV-1a over every decoded frame (all point arrays, slots, metadata) and the counters: equal digests
+// before and after a change to the decoder mean bit-identical output.
+struct Digest {
+  uint64_t h = 1469598103934665603ull;
+  void add(const void* p, size_t n) {
+    const auto* b = static_cast<const uint8_t*>(p);
+    for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  }
+  template <class T>
+  void add(const std::vector<T>& v) {
+    add(v.data(), v.size() * sizeof(T));
+  }
+};
+
+uint64_t decodeDigest(const std::vector<std::vector<uint8_t>>& payloads, DecoderOptions o) {
+  FrameAssembler a(o);
+  a.setWarningsEnabled(false);
+  std::vector<AssembledFrame> frames;
+  Digest d;
+  const auto take = [&](std::vector<AssembledFrame>& done) {
+    for (const AssembledFrame& f : done) {
+      const Frame& fr = f.frame;
+      d.add(fr.x), d.add(fr.y), d.add(fr.z), d.add(fr.intensity), d.add(fr.azimuth), d.add(fr.timeOffset);
+      d.add(fr.ring), d.add(fr.returnIndex);
+      for (const PointSlot& s : f.pointSlots) d.add(&s, sizeof s);
+      d.add(&fr.timestamp, sizeof fr.timestamp);
+      const int64_t meta[] = {f.firstPacket, f.lastPacket, f.firstBlock, f.blocks,
+                              f.points,      fr.index,     fr.partial,   static_cast<int64_t>(fr.attributes)};
+      d.add(meta, sizeof meta);
+    }
+    done.clear();
+  };
+  double t = 1.0;
+  for (const auto& p : payloads) {
+    a.addPacket(p, t, frames);
+    t += 1e-3;
+    take(frames);
+  }
+  auto rest = a.finish();
+  take(rest);
+  for (const auto& [k, v] : a.counters()) d.add(&v, sizeof v);
+  return d.h;
+}
+
+// bench_velodyne --digest: one line per input and decoder setting.
+int printDigests() {
+  struct Input {
+    const char* name;
+    std::vector<std::vector<uint8_t>> payloads;
+    std::optional<Model> model;
+  };
+  std::vector<Input> inputs;
+  for (const char* f :
+       {"vlp16_one_rotation", "vlp16_rust_lidar_utils", "hdl32e_example", "vlp16_scanparser"}) {
+    const std::string path = test::testData(std::string("velodyne/") + f + ".pcap");
+    if (path.empty()) return std::fprintf(stderr, "tests/data: %s.pcap missing\n", f), 1;
+    inputs.push_back({f, {}, std::nullopt});
+    for (const Record& r : records(path))
+      if (r.frame.size() == 1248) inputs.back().payloads.emplace_back(r.frame.begin() + 42, r.frame.end());
+  }
+  inputs.push_back({"synthetic_vlp16_dual", payloadsOf(syntheticDual(3000)), Model::Vlp16});
+  inputs.push_back({"synthetic_vlp32c",
+                    payloadsOf(syntheticStream(Model::Vlp32c, ReturnMode::Strongest, 3000)), Model::Vlp32c});
+  inputs.push_back({"synthetic_vlp32c_dual",
+                    payloadsOf(syntheticStream(Model::Vlp32c, ReturnMode::Dual, 3000)), Model::Vlp32c});
+  inputs.push_back({"synthetic_hdl32e_dual",
+                    payloadsOf(syntheticStream(Model::Hdl32e, ReturnMode::Dual, 3000)), Model::Hdl32e});
+  for (const Input& in : inputs)
+    for (ReturnMode mode : {ReturnMode::Strongest, ReturnMode::Last, ReturnMode::Dual})
+      for (bool withSlots : {false, true})
+        for (double minRange : {0.3, 4.0}) {
+          DecoderOptions o;
+          o.model = in.model;
+          o.returns = mode;
+          o.keepSlots = withSlots;
+          o.minRange = minRange;
+          o.maxRange = minRange > 1 ? 12.0 : 200.0;
+          o.cutAngleDeg = minRange > 1 ? 90.0 : 0.0;
+          std::printf("%s %s slots=%d min=%g %016llx\n", in.name, std::string(returnModeName(mode)).c_str(),
+                      int(withSlots), minRange,
+                      static_cast<unsigned long long>(decodeDigest(in.payloads, o)));
+        }
+  return 0;
+}
+
+// bench_velodyne --once vlp16_dual|vlp32c: one pass over 15,080 synthetic packets, for instruction counts
+// (valgrind --tool=callgrind counts reproducibly on a loaded machine; divide by the packet count).
+int decodeOnce(const std::string& which) {
+  const bool dual = which == "vlp16_dual";
+  const Model model = dual ? Model::Vlp16 : Model::Vlp32c;
+  const auto payloads =
+      payloadsOf(syntheticStream(model, dual ? ReturnMode::Dual : ReturnMode::Strongest, 15080));
+  DecoderOptions o;
+  o.model = model;
+  o.returns = dual ? ReturnMode::Dual : ReturnMode::Strongest;
+  FrameAssembler a(o);
+  std::vector<AssembledFrame> frames;
+  for (const auto& p : payloads) {
+    a.addPacket(p, 0.0, frames);
+    frames.clear();
+  }
+  std::printf("%zu packets, %lld points\n", payloads.size(),
+              static_cast<long long>(counterValue(a.counters(), "points")));
+  return 0;
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--digest") return printDigests();
+  if (argc > 2 && std::string(argv[1]) == "--once") return decodeOnce(argv[2]);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -8,3 +8,5 @@ lb_add_qt_test(NAME test_io_formats SOURCES test_formats.cpp LABELS io LIBRARIES
 lb_add_qt_test(NAME test_io_pcl_compat SOURCES test_pcl_compat.cpp LABELS io
                LIBRARIES lb_io_test_util pcl_io pcl_common)
 target_include_directories(test_io_pcl_compat SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+# Every tests/data file the data README lists with a sha256 exists and matches it.
+lb_add_qt_test(NAME test_io_data_integrity SOURCES test_data_integrity.cpp LABELS io)

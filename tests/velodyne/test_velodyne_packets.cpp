@@ -451,6 +451,58 @@ class TestVelodynePackets : public QObject {
       QCOMPARE(da.frames[i].frame.timeOffset, db.frames[i].frame.timeOffset);
     }
   }
+
+  void recycledFramesDecodeTheSame() {
+    // Frames handed back (recycle) become later frames' buffers: every frame still equals the one decoded
+    // with fresh buffers, with slots or without, whether the consumer changed the frame it returned or not.
+    test::SyntheticScan scan;
+    scan.firings = 6000;
+    for (ReturnMode mode : {ReturnMode::Strongest, ReturnMode::Dual}) {
+      DataPacketWriter writer(Model::Vlp16, ReturnMode::Dual);
+      std::vector<std::array<uint8_t, kDataPacketSize>> packets;
+      for (int k = 0; k < scan.firings; ++k)
+        if (auto p = writer.add(scan.firing(k))) packets.push_back(p->bytes);
+      for (bool withSlots : {false, true}) {
+        DecoderOptions o;
+        o.returns = mode;
+        o.keepSlots = withSlots;
+        const Decoded fresh = decodePackets(packets, o);
+        QVERIFY(fresh.frames.size() >= 4);
+        FrameAssembler a(o, "test");
+        a.setWarningsEnabled(false);
+        std::vector<AssembledFrame> frames;
+        size_t next = 0;
+        const auto check = [&](AssembledFrame& f) {
+          QVERIFY(next < fresh.frames.size());
+          const AssembledFrame& e = fresh.frames[next];
+          QCOMPARE(f.frame.size(), e.frame.size());
+          QCOMPARE(f.frame.x, e.frame.x);
+          QCOMPARE(f.frame.y, e.frame.y);
+          QCOMPARE(f.frame.z, e.frame.z);
+          QCOMPARE(f.frame.intensity, e.frame.intensity);
+          QCOMPARE(f.frame.azimuth, e.frame.azimuth);
+          QCOMPARE(f.frame.timeOffset, e.frame.timeOffset);
+          QCOMPARE(f.frame.ring, e.frame.ring);
+          QCOMPARE(f.frame.returnIndex, e.frame.returnIndex);
+          QVERIFY(f.pointSlots == e.pointSlots);
+          QCOMPARE(f.points, e.points);
+          if (next % 3 == 1) f.frame.y.resize(f.frame.y.size() / 2);  // a consumer that changed it
+          if (next % 3 == 2) f.frame = Frame{};                       // or emptied it
+          a.recycle(std::move(f));
+          ++next;
+        };
+        double host = 100.0;
+        for (const auto& p : packets) {
+          a.addPacket(p, host, frames);
+          host += 0.001;
+          for (AssembledFrame& f : frames) check(f);
+          frames.clear();
+        }
+        for (AssembledFrame& f : a.finish()) check(f);
+        QCOMPARE(next, fresh.frames.size());
+      }
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestVelodynePackets)

@@ -15,47 +15,78 @@ QString q(std::string_view s) {
   return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
 }
 
-// Structure-of-arrays buffers that grow geometrically and are moved into a Frame when it completes.
-// Structure-of-arrays buffers appended to (capacity reserved from the previous frame's size, so there is
-// one allocation per array per frame and nothing is zero-filled) and moved into a Frame when it completes.
+// v.resize(size) without resize()'s element-by-element zero fill: copies from a block of zeros (memcpy).
+template <class T>
+void growTo(std::vector<T>& v, size_t size) {
+  alignas(64) static const uint8_t zeros[65536] = {};
+  constexpr size_t kChunk = sizeof zeros / sizeof(T);
+  const T* z = reinterpret_cast<const T*>(zeros);
+  while (v.size() < size) v.insert(v.end(), z, z + std::min(kChunk, size - v.size()));
+}
+
+// Per-point arrays of the frame in progress, written by index: every array's size() is `length` (the
+// slots that may be written), cut to the point count when the frame is handed out. Buffers come back
+// through FrameAssembler::recycle() with their capacity, so a steady stream allocates nothing.
 struct FrameBuffers {
   std::vector<float> x, y, z, intensity, azimuth, time;
   std::vector<uint16_t> ring;
   std::vector<uint8_t> returnIndex;
   std::vector<PointSlot> pointSlots;
+  size_t n = 0;       // points written
+  size_t length = 0;  // size() of every array
   bool withSlots = false;
-  size_t hint = 4096;
 
-  size_t size() const { return x.size(); }
-  void reserveAll(size_t n) {
-    x.reserve(n);
-    y.reserve(n);
-    z.reserve(n);
-    intensity.reserve(n);
-    azimuth.reserve(n);
-    time.reserve(n);
-    ring.reserve(n);
-    returnIndex.reserve(n);
-    if (withSlots) pointSlots.reserve(n);
+  // Lengthening steps within the capacity: resize()'s zero fill then touches memory that is written right
+  // after, instead of a separate pass over a cold buffer.
+  static constexpr size_t kStep = 8192;
+
+  template <class F>
+  void each(F&& f) {
+    f(x), f(y), f(z), f(intensity), f(azimuth), f(time), f(ring), f(returnIndex);
+    if (withSlots) f(pointSlots);
   }
-  void ensure(size_t extra) {
-    if (x.size() + extra > x.capacity()) reserveAll(std::max(hint, (x.size() + extra) * 2));
+  size_t capacity() {
+    size_t c = SIZE_MAX;
+    each([&](auto& v) { c = std::min(c, v.capacity()); });
+    return c;
+  }
+  // Room for `extra` more points.
+  void ensure(size_t extra, size_t hint) {
+    const size_t want = n + extra;
+    if (want <= length) return;
+    if (want > capacity()) {
+      const size_t cap = std::max(hint, 2 * want);
+      each([&](auto& v) { v.reserve(cap); });
+    }
+    length = std::min(capacity(), std::max(want, length + kStep));
+    each([&](auto& v) { growTo(v, length); });
+  }
+  // Every array cut to the `n` points written.
+  void trim() {
+    each([&](auto& v) { v.resize(n); });
+    length = n;
+  }
+  // Buffers made from a frame handed back: the common length of its arrays, nothing written yet.
+  void adopt() {
+    length = SIZE_MAX;
+    each([&](auto& v) { length = std::min(length, v.size()); });
+    each([&](auto& v) { v.resize(length); });
+    n = 0;
   }
 };
 
-// The points of one column (up to 64: a dual pair) before they are appended to the frame.
-struct Staging {
-  alignas(32) float x[64], y[64], z[64], intensity[64], azimuth[64], time[64];
-  alignas(32) uint16_t ring[64];
-  alignas(32) uint8_t returnIndex[64];
-  PointSlot pointSlots[64];
+// Where the points of the current packet go: raw pointers into FrameBuffers, valid until the buffers
+// change (a frame completes or they grow).
+struct PointWriter {
+  float *x = nullptr, *y = nullptr, *z = nullptr, *intensity = nullptr, *azimuth = nullptr, *time = nullptr;
+  uint16_t* ring = nullptr;
+  uint8_t* returnIndex = nullptr;
+  PointSlot* slots = nullptr;
   size_t n = 0;
 };
 
-template <typename T>
-inline void append(std::vector<T>& to, const T* from, size_t n) {
-  to.insert(to.end(), from, from + n);
-}
+// Frames handed back through recycle() and kept for reuse (a live queue and its consumer hold a few).
+constexpr size_t kSpareFrames = 3;
 
 struct Pending {
   std::vector<uint8_t> payload;
@@ -73,9 +104,16 @@ struct BlockValues {
   alignas(32) int dist[32], flag[32];
 };
 
-[[gnu::noinline]] void computeBlock(const uint8_t* q, const detail::SlotTables& t, int gap, float ca,
-                                    float sa, float blockDeg, float minRange, float maxRange,
-                                    BlockValues& v) {
+// Built twice, for AVX2 and for the baseline, the loader picking one by the CPU (no FMA in either, so
+// both give the same bits).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define LB_DECODE_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define LB_DECODE_CLONES
+#endif
+LB_DECODE_CLONES [[gnu::noinline]] void computeBlock(const uint8_t* q, const detail::SlotTables& t, int gap,
+                                                     float ca, float sa, float blockDeg, float minRange,
+                                                     float maxRange, BlockValues& v) {
   alignas(32) int reflectivity[32];
   for (int s = 0; s < 32; ++s) {
     uint16_t d;
@@ -107,6 +145,46 @@ struct BlockValues {
                 (range > maxRange ? kAboveBit : 0);
   }
 }
+
+// Writes slot s of `v`; the cursor advances only when the slot is kept, so the stores need no branch (a
+// dropped slot is overwritten by the next one; the writer has room for a whole packet).
+template <bool kSlots>
+[[gnu::always_inline]] inline void put(PointWriter& o, const detail::SlotTables& t, const BlockValues& v,
+                                       int s, float columnTime, uint32_t sequence, int block, uint8_t ret,
+                                       bool keep) {
+  const size_t n = o.n;
+  o.x[n] = v.x[s];
+  o.y[n] = v.y[s];
+  o.z[n] = v.z[s];
+  o.intensity[n] = v.refl[s];
+  o.azimuth[n] = v.az[s];
+  o.time[n] = columnTime + t.slotTimeS[s];
+  o.ring[n] = t.ring[s];
+  o.returnIndex[n] = ret;
+  if (kSlots) o.slots[n] = PointSlot{sequence, static_cast<uint8_t>(block), static_cast<uint8_t>(s), ret, 0};
+  o.n = n + (keep ? 1 : 0);
+}
+// Every slot of the block kept and no slots asked for: copied straight from the block.
+inline void putAll(PointWriter& o, const detail::SlotTables& t, const BlockValues& v, float columnTime) {
+  const size_t n = o.n;
+  std::memcpy(o.x + n, v.x, sizeof v.x);
+  std::memcpy(o.y + n, v.y, sizeof v.y);
+  std::memcpy(o.z + n, v.z, sizeof v.z);
+  std::memcpy(o.intensity + n, v.refl, sizeof v.refl);
+  std::memcpy(o.azimuth + n, v.az, sizeof v.az);
+  for (int s = 0; s < 32; ++s) o.time[n + s] = columnTime + t.slotTimeS[s];
+  std::memcpy(o.ring + n, t.ring, sizeof t.ring);
+  std::memset(o.returnIndex + n, 0, 32);
+  o.n = n + 32;
+}
+
+// Where a column's points go when only their number matters (DecoderOptions::countOnly).
+struct ScratchColumn {
+  float x[64], y[64], z[64], intensity[64], azimuth[64], time[64];
+  uint16_t ring[64];
+  uint8_t returnIndex[64];
+  PointWriter writer() { return {x, y, z, intensity, azimuth, time, ring, returnIndex, nullptr, 0}; }
+};
 
 // Adds the number of slots dropped per reason [zero, below, above] (a separate loop: incrementing counters
 // indexed by the flag inside the emitting loop serialises it on the memory round trip).
@@ -152,6 +230,10 @@ struct FrameAssembler::Impl {
   bool inFrame = false;
   int64_t frameIndex = 0;
   FrameBuffers buf;
+  std::vector<FrameBuffers> spare;  // handed back by recycle(), at most kSpareFrames
+  size_t hint = 4096;               // capacity of new buffers: the last frame's size and some
+  PointWriter w;                    // into buf, while a packet is decoded
+  ScratchColumn scratch;            // countOnly
   AssembledFrame meta;
   bool haveFirstPoint = false;
   double frameT0Us = 0;
@@ -223,8 +305,16 @@ struct FrameAssembler::Impl {
 
   void startFrame(int64_t sequence, int block, double deviceUs) {
     inFrame = true;
-    buf.withSlots = options.keepSlots && !options.countOnly;
-    if (!options.countOnly) buf.reserveAll(buf.hint);
+    if (!options.countOnly) {
+      if (!spare.empty()) {
+        buf = std::move(spare.back());
+        spare.pop_back();
+      } else {
+        buf = FrameBuffers{};
+      }
+      buf.withSlots = options.keepSlots;
+      openWriter();
+    }
     meta = AssembledFrame{};
     meta.firstPacket = sequence;
     meta.lastPacket = sequence;
@@ -238,27 +328,62 @@ struct FrameAssembler::Impl {
     ++frames;
   }
 
+  // Room for one more packet's points (at most 12 × 32) and the writer pointed at it.
+  void openWriter() {
+    if (options.countOnly) return;
+    buf.ensure(kBlocksPerPacket * 32, hint);
+    w.x = buf.x.data(), w.y = buf.y.data(), w.z = buf.z.data();
+    w.intensity = buf.intensity.data(), w.azimuth = buf.azimuth.data(), w.time = buf.time.data();
+    w.ring = buf.ring.data(), w.returnIndex = buf.returnIndex.data();
+    w.slots = buf.withSlots ? buf.pointSlots.data() : nullptr;
+    w.n = buf.n;
+  }
+  void closeWriter() {
+    if (!options.countOnly) buf.n = w.n;
+  }
+
   AssembledFrame takeFrame() {
+    closeWriter();
     AssembledFrame out = std::move(meta);
     Frame& f = out.frame;
-    const size_t n = buf.size();
-    f.x = std::move(buf.x);
-    f.y = std::move(buf.y);
-    f.z = std::move(buf.z);
-    f.intensity = std::move(buf.intensity);
-    f.azimuth = std::move(buf.azimuth);
-    f.timeOffset = std::move(buf.time);
-    f.ring = std::move(buf.ring);
-    f.returnIndex = std::move(buf.returnIndex);
-    if (options.keepSlots) out.pointSlots = std::move(buf.pointSlots);
-    const size_t hint = n + n / 8 + 64;
-    buf = FrameBuffers{};
-    buf.hint = hint;
+    if (!options.countOnly) {
+      buf.trim();
+      hint = buf.n + buf.n / 8 + 64;
+      f.x = std::move(buf.x);
+      f.y = std::move(buf.y);
+      f.z = std::move(buf.z);
+      f.intensity = std::move(buf.intensity);
+      f.azimuth = std::move(buf.azimuth);
+      f.timeOffset = std::move(buf.time);
+      f.ring = std::move(buf.ring);
+      f.returnIndex = std::move(buf.returnIndex);
+      if (options.keepSlots) out.pointSlots = std::move(buf.pointSlots);
+      buf = FrameBuffers{};
+      w = PointWriter{};
+    }
     f.attributes = Frame::kIntensity | Frame::kRing | Frame::kAzimuth | Frame::kTime | Frame::kReturn;
     f.sourceName = name;
     inFrame = false;
     ++frameIndex;
     return out;
+  }
+
+  // A frame handed back: its arrays become the buffers of a later frame.
+  void recycle(Frame&& f, std::vector<PointSlot>&& slots) {
+    if (options.countOnly || spare.size() >= kSpareFrames) return;
+    FrameBuffers b;
+    b.x = std::move(f.x);
+    b.y = std::move(f.y);
+    b.z = std::move(f.z);
+    b.intensity = std::move(f.intensity);
+    b.azimuth = std::move(f.azimuth);
+    b.time = std::move(f.timeOffset);
+    b.ring = std::move(f.ring);
+    b.returnIndex = std::move(f.returnIndex);
+    b.pointSlots = std::move(slots);
+    b.withSlots = options.keepSlots;
+    b.adopt();
+    spare.push_back(std::move(b));
   }
 
   bool crosses(int from, int to) const {
@@ -290,55 +415,6 @@ struct FrameAssembler::Impl {
       meta.frame.timestamp = hostTime + (frameT0Us - packetTs) * 1e-6;
     }
     return static_cast<float>((columnUs - frameT0Us) * 1e-6);
-  }
-  // Stages slot s; it counts (n advances) only when kept, so the stores need no branch.
-  [[gnu::always_inline]] inline void put(Staging& st, const BlockValues& v, int s, float columnTime,
-                                         uint32_t sequence, int block, uint8_t ret, bool keep,
-                                         bool withSlots) {
-    const size_t n = st.n;
-    st.x[n] = v.x[s];
-    st.y[n] = v.y[s];
-    st.z[n] = v.z[s];
-    st.intensity[n] = v.refl[s];
-    st.azimuth[n] = v.az[s];
-    st.time[n] = columnTime + tables->slotTimeS[s];
-    st.ring[n] = tables->ring[s];
-    st.returnIndex[n] = ret;
-    if (withSlots)
-      st.pointSlots[n] = PointSlot{sequence, static_cast<uint8_t>(block), static_cast<uint8_t>(s), ret, 0};
-    st.n = n + (keep ? 1 : 0);
-  }
-  void appendStaged(const Staging& st) {
-    points += static_cast<int64_t>(st.n);
-    meta.points += static_cast<int64_t>(st.n);
-    if (options.countOnly) return;
-    buf.ensure(st.n);
-    append(buf.x, st.x, st.n);
-    append(buf.y, st.y, st.n);
-    append(buf.z, st.z, st.n);
-    append(buf.intensity, st.intensity, st.n);
-    append(buf.azimuth, st.azimuth, st.n);
-    append(buf.time, st.time, st.n);
-    append(buf.ring, st.ring, st.n);
-    append(buf.returnIndex, st.returnIndex, st.n);
-    if (buf.withSlots) append(buf.pointSlots, st.pointSlots, st.n);
-  }
-  // Every slot of the block kept and no slots asked for: appended straight from the block.
-  void appendAll(const BlockValues& v, float columnTime) {
-    points += 32;
-    meta.points += 32;
-    if (options.countOnly) return;
-    buf.ensure(32);
-    append(buf.x, v.x, 32);
-    append(buf.y, v.y, 32);
-    append(buf.z, v.z, 32);
-    append(buf.intensity, v.refl, 32);
-    append(buf.azimuth, v.az, 32);
-    alignas(32) float times[32];
-    for (int s = 0; s < 32; ++s) times[s] = columnTime + tables->slotTimeS[s];
-    append(buf.time, times, 32);
-    append(buf.ring, tables->ring, 32);
-    buf.returnIndex.resize(buf.returnIndex.size() + 32, 0);
   }
   void countDrops(const int64_t (&flags)[3]) {
     zeroDistance += flags[0];
@@ -378,6 +454,7 @@ struct FrameAssembler::Impl {
     const int firstColumn = (skipBlocksBefore + blocksPerColumn - 1) / blocksPerColumn;
     skipBlocksBefore = 0;
 
+    if (inFrame) openWriter();
     for (int c = firstColumn; c < columns; ++c) {
       const int firstBlockOfColumn = c * blocksPerColumn;
       const double columnTimeUs = c * columnPeriod;
@@ -391,90 +468,108 @@ struct FrameAssembler::Impl {
       meta.lastPacket = sequence;
       meta.lastDeviceTimeUs = packetTs + columnTimeUs;
       meta.blocks += blocksPerColumn;
-      const double columnUs = packetTs + columnTimeUs;
-      const float ca = cosTable[azimuth[c]], sa = sinTable[azimuth[c]],
-                  blockDeg = static_cast<float>(azimuth[c]) * 0.01f;
-      const auto seq = static_cast<uint32_t>(sequence);
-      int64_t flags[3] = {0, 0, 0};
-      const bool withSlots = buf.withSlots;
-      Staging st;
-      if (!dual) {
-        BlockValues v;
-        computeBlock(p + c * kBlockSize + 4, *tables, gap[c], ca, sa, blockDeg, minRange, maxRange, v);
-        const float t = columnTime(v, columnUs, packetTs, hostTime);
-        const int dropped = countFlags(v.flag, flags);
-        countDrops(flags);
-        if (dropped == 0 && !withSlots) {
-          appendAll(v, t);  // dense block
-          continue;
-        }
-        for (int s = 0; s < 32; ++s) put(st, v, s, t, seq, c, 0, v.flag[s] == kKept, withSlots);
-        appendStaged(st);
-        continue;
-      }
-      const int lastBlock = 2 * c, strongBlock = 2 * c + 1;
-      BlockValues vl, vs;
-      computeBlock(p + lastBlock * kBlockSize + 4, *tables, gap[c], ca, sa, blockDeg, minRange, maxRange, vl);
-      computeBlock(p + strongBlock * kBlockSize + 4, *tables, gap[c], ca, sa, blockDeg, minRange, maxRange,
-                   vs);
-      if (options.returns == ReturnMode::Last) {
-        const float t = columnTime(vl, columnUs, packetTs, hostTime);
-        if (countFlags(vl.flag, flags) == 0 && !withSlots) {
-          countDrops(flags);
-          appendAll(vl, t);
-          continue;
-        }
-        for (int s = 0; s < 32; ++s) put(st, vl, s, t, seq, lastBlock, 0, vl.flag[s] == kKept, withSlots);
-      } else if (options.returns == ReturnMode::Strongest) {
-        // The odd block holds the strongest unless it is also the last (then the even block does): a
-        // per-slot select, written as plain loops so they vectorise.
-        BlockValues chosen;
-        alignas(32) int useLast[32];
-        for (int s = 0; s < 32; ++s)
-          useLast[s] = (vl.dist[s] != 0) & ((vs.dist[s] == 0) | (vl.refl[s] > vs.refl[s]));
-        const auto pick = [&](float* to, const float* a, const float* b) {
-          for (int s = 0; s < 32; ++s) to[s] = useLast[s] ? a[s] : b[s];
-        };
-        pick(chosen.x, vl.x, vs.x);
-        pick(chosen.y, vl.y, vs.y);
-        pick(chosen.z, vl.z, vs.z);
-        pick(chosen.az, vl.az, vs.az);
-        pick(chosen.refl, vl.refl, vs.refl);
-        for (int s = 0; s < 32; ++s) {
-          chosen.dist[s] = useLast[s] ? vl.dist[s] : vs.dist[s];
-          chosen.flag[s] = useLast[s] ? vl.flag[s] : vs.flag[s];
-        }
-        const float t = columnTime(chosen, columnUs, packetTs, hostTime);
-        if (countFlags(chosen.flag, flags) == 0 && !withSlots) {
-          countDrops(flags);
-          appendAll(chosen, t);
-          continue;
-        }
-        for (int s = 0; s < 32; ++s)
-          put(st, chosen, s, t, seq, useLast[s] ? lastBlock : strongBlock, 0, chosen.flag[s] == kKept,
-              withSlots);
-      } else {
-        // Both: the strongest (returnIndex 0) then the last (1) of each slot; one echo is kept once.
-        BlockValues first;
-        for (int s = 0; s < 32; ++s)
-          first.flag[s] = (vs.flag[s] == kKept || vl.flag[s] == kKept) ? kKept : kZeroBit;
-        const float t = columnTime(first, columnUs, packetTs, hostTime);
-        countFlags(vs.flag, flags);
-        int lastFlag[32], echoes = 0;
-        for (int s = 0; s < 32; ++s) {
-          put(st, vs, s, t, seq, strongBlock, 0, vs.flag[s] == kKept, withSlots);
-          const bool same = vl.dist[s] == vs.dist[s] && vl.refl[s] == vs.refl[s];
-          const bool echo = same && vl.dist[s] != 0;
-          echoes += echo;
-          lastFlag[s] = echo ? kKept : vl.flag[s];  // an echo kept once is not a drop
-          put(st, vl, s, t, seq, lastBlock, 1, !same && vl.flag[s] == kKept, withSlots);
-        }
-        countFlags(lastFlag, flags);
-        singleEcho += echoes;
-      }
-      countDrops(flags);
-      appendStaged(st);
+      PointWriter o = options.countOnly ? scratch.writer() : w;
+      const size_t before = o.n;
+      decodeColumn(o, p, c, dual, azimuth[c], gap[c], packetTs + columnTimeUs, packetTs, hostTime,
+                   static_cast<uint32_t>(sequence));
+      const auto added = static_cast<int64_t>(o.n - before);
+      points += added;
+      meta.points += added;
+      if (!options.countOnly) w.n = o.n;
     }
+    closeWriter();
+  }
+
+  void decodeColumn(PointWriter& out, const uint8_t* p, int c, bool dual, int azimuth, int gap,
+                    double columnUs, double packetTs, double hostTime, uint32_t seq) {
+    PointWriter o = out;  // a local the stores cannot alias, so its pointers stay in registers
+    if (options.keepSlots && !options.countOnly)
+      emitColumn<true>(o, p, c, dual, azimuth, gap, columnUs, packetTs, hostTime, seq);
+    else
+      emitColumn<false>(o, p, c, dual, azimuth, gap, columnUs, packetTs, hostTime, seq);
+    out.n = o.n;
+  }
+  template <bool kSlots>
+  [[gnu::always_inline]] inline void emitColumn(PointWriter& o, const uint8_t* p, int c, bool dual,
+                                                int azimuth, int gap, double columnUs, double packetTs,
+                                                double hostTime, uint32_t seq) {
+    const float ca = cosTable[azimuth], sa = sinTable[azimuth],
+                blockDeg = static_cast<float>(azimuth) * 0.01f;
+    int64_t flags[3] = {0, 0, 0};
+    constexpr bool withSlots = kSlots;
+    if (!dual) {
+      BlockValues v;
+      computeBlock(p + c * kBlockSize + 4, *tables, gap, ca, sa, blockDeg, minRange, maxRange, v);
+      const float t = columnTime(v, columnUs, packetTs, hostTime);
+      const int dropped = countFlags(v.flag, flags);
+      countDrops(flags);
+      if (dropped == 0 && !withSlots) return putAll(o, *tables, v, t);  // dense block
+      for (int s = 0; s < 32; ++s) put<kSlots>(o, *tables, v, s, t, seq, c, 0, v.flag[s] == kKept);
+      return;
+    }
+    const int lastBlock = 2 * c, strongBlock = 2 * c + 1;
+    BlockValues vl, vs;
+    computeBlock(p + lastBlock * kBlockSize + 4, *tables, gap, ca, sa, blockDeg, minRange, maxRange, vl);
+    computeBlock(p + strongBlock * kBlockSize + 4, *tables, gap, ca, sa, blockDeg, minRange, maxRange, vs);
+    if (options.returns == ReturnMode::Last) {
+      const float t = columnTime(vl, columnUs, packetTs, hostTime);
+      const int dropped = countFlags(vl.flag, flags);
+      countDrops(flags);
+      if (dropped == 0 && !withSlots) return putAll(o, *tables, vl, t);
+      for (int s = 0; s < 32; ++s) put<kSlots>(o, *tables, vl, s, t, seq, lastBlock, 0, vl.flag[s] == kKept);
+      return;
+    }
+    if (options.returns == ReturnMode::Strongest) {
+      // The odd block holds the strongest unless it is also the last (then the even block does): a
+      // per-slot select, written as plain loops so they vectorise.
+      BlockValues chosen;
+      alignas(32) int useLast[32];
+      for (int s = 0; s < 32; ++s)
+        useLast[s] = (vl.dist[s] != 0) & ((vs.dist[s] == 0) | (vl.refl[s] > vs.refl[s]));
+      const auto pick = [&](float* to, const float* a, const float* b) {
+        for (int s = 0; s < 32; ++s) to[s] = useLast[s] ? a[s] : b[s];
+      };
+      pick(chosen.x, vl.x, vs.x);
+      pick(chosen.y, vl.y, vs.y);
+      pick(chosen.z, vl.z, vs.z);
+      pick(chosen.az, vl.az, vs.az);
+      pick(chosen.refl, vl.refl, vs.refl);
+      for (int s = 0; s < 32; ++s) {
+        chosen.dist[s] = useLast[s] ? vl.dist[s] : vs.dist[s];
+        chosen.flag[s] = useLast[s] ? vl.flag[s] : vs.flag[s];
+      }
+      const float t = columnTime(chosen, columnUs, packetTs, hostTime);
+      const int dropped = countFlags(chosen.flag, flags);
+      countDrops(flags);
+      if (dropped == 0 && !withSlots) return putAll(o, *tables, chosen, t);
+      for (int s = 0; s < 32; ++s)
+        put<kSlots>(o, *tables, chosen, s, t, seq, useLast[s] ? lastBlock : strongBlock, 0,
+                    chosen.flag[s] == kKept);
+      return;
+    }
+    // Both: the strongest (returnIndex 0) then the last (1) of each slot; one echo is kept once.
+    BlockValues first;
+    for (int s = 0; s < 32; ++s)
+      first.flag[s] = (vs.flag[s] == kKept || vl.flag[s] == kKept) ? kKept : kZeroBit;
+    const float t = columnTime(first, columnUs, packetTs, hostTime);
+    countFlags(vs.flag, flags);
+    alignas(32) int keepStrong[32], keepLast[32], lastFlag[32];
+    int echoes = 0;
+    for (int s = 0; s < 32; ++s) {  // flags first, in a loop of its own (vectorised), then the stores
+      const int same = (vl.dist[s] == vs.dist[s]) & (vl.refl[s] == vs.refl[s]);
+      const int echo = same & (vl.dist[s] != 0);
+      echoes += echo;
+      lastFlag[s] = echo ? int(kKept) : vl.flag[s];  // an echo kept once is not a drop
+      keepStrong[s] = vs.flag[s] == kKept;
+      keepLast[s] = (same == 0) & (vl.flag[s] == kKept);
+    }
+    for (int s = 0; s < 32; ++s) {
+      put<kSlots>(o, *tables, vs, s, t, seq, strongBlock, 0, keepStrong[s]);
+      put<kSlots>(o, *tables, vl, s, t, seq, lastBlock, 1, keepLast[s]);
+    }
+    countFlags(lastFlag, flags);
+    singleEcho += echoes;
+    countDrops(flags);
   }
 };
 
@@ -540,7 +635,14 @@ void FrameAssembler::resumeAt(int64_t packetSequence, int firstBlock, int64_t fr
 }
 
 void FrameAssembler::reservePoints(size_t points) {
-  d_->buf.hint = std::max<size_t>(points, 64);
+  d_->hint = std::max<size_t>(points, 64);
+}
+
+void FrameAssembler::recycle(Frame&& frame) {
+  d_->recycle(std::move(frame), {});
+}
+void FrameAssembler::recycle(AssembledFrame&& frame) {
+  d_->recycle(std::move(frame.frame), std::move(frame.pointSlots));
 }
 
 std::optional<Model> FrameAssembler::model() const {

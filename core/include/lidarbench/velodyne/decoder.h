@@ -118,6 +118,12 @@ class FrameAssembler {
   // Capacity of the next frame's arrays (e.g. the size a capture index recorded); later frames use the
   // previous frame's size.
   void reservePoints(size_t points);
+  // Hands a frame this assembler produced back (from the thread that adds packets): its arrays, capacity
+  // and all, become the buffers of a later frame, so a consumer that returns each frame once done keeps
+  // the decoder from allocating (and the kernel from zero-filling fresh pages) frame after frame. The
+  // frame's contents are lost; a few frames are kept, the rest freed.
+  void recycle(Frame&& frame);
+  void recycle(AssembledFrame&& frame);
 
   std::optional<Model> model() const;                   // once decided
   std::optional<ReturnMode> captureReturnMode() const;  // of the last decoded packet
