@@ -4,7 +4,7 @@ if(LB_BUILD_FUZZERS)
 endif()
 add_subdirectory(common)
 # Baselines, the papers' algorithms (DESIGN section 1) and the SDK example.
-foreach(plugin ground_z_threshold ground_plane_ransac ground_dot_product ground_gpf terrain_slope obstacle_nearest
+foreach(plugin ground_z_threshold ground_plane_ransac ground_dot_product ground_gpf ground_zones terrain_slope obstacle_nearest
                powerline_hough powerline_linearity idler_density example)
   add_subdirectory(${plugin})
 endforeach()

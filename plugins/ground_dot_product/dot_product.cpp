@@ -24,7 +24,8 @@ double azimuthOf(const Frame& frame, size_t i) {
 // The scan's azimuth step: the median spacing of the ring with the most points.
 double estimateColumnWidth(const Frame& frame, const std::vector<float>& azimuth, int rings) {
   std::vector<int> counts(static_cast<size_t>(rings), 0);
-  for (size_t i = 0; i < frame.size(); ++i) ++counts[frame.ring[i]];
+  for (size_t i = 0; i < frame.size(); ++i)
+    if (frame.ring[i] != kNoRing) ++counts[frame.ring[i]];
   const int ring = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
   std::vector<double> az;
   az.reserve(static_cast<size_t>(counts[static_cast<size_t>(ring)]));
@@ -52,16 +53,25 @@ std::optional<ColumnTable> buildColumns(const Frame& frame, double columnWidthDe
             .toStdString();
     return std::nullopt;
   }
+  // Points without a ring (no return: an Ouster zero) belong to no column.
   int rings = 0;
   for (uint16_t r : frame.ring) {
-    if (r == kNoRing || r >= kMaxRings) {
-      why = QCoreApplication::translate(
-                "lb::GroundDotProduct",
-                "a point has no valid ring number: the dot-product method needs a ring-organised scan")
-                .toStdString();
+    if (r == kNoRing) continue;
+    if (r >= kMaxRings) {
+      why =
+          QCoreApplication::translate("lb::GroundDotProduct",
+                                      "a point has ring %1: the dot-product method handles at most %2 rings")
+              .arg(r)
+              .arg(kMaxRings)
+              .toStdString();
       return std::nullopt;
     }
     rings = std::max(rings, static_cast<int>(r) + 1);
+  }
+  if (rings == 0) {
+    why = QCoreApplication::translate("lb::GroundDotProduct", "no point of the frame has a ring number")
+              .toStdString();
+    return std::nullopt;
   }
   ColumnTable t;
   t.rings = rings;
@@ -77,7 +87,7 @@ std::optional<ColumnTable> buildColumns(const Frame& frame, double columnWidthDe
   // Every 4th point of each ring is plenty for a mean phase.
   std::vector<uint32_t> seen(static_cast<size_t>(rings), 0);
   for (size_t i = 0; i < frame.size(); ++i) {
-    if (seen[frame.ring[i]]++ % 4 != 0) continue;
+    if (frame.ring[i] == kNoRing || seen[frame.ring[i]]++ % 4 != 0) continue;
     const double phase = 2.0 * M_PI * (azimuth[i] / t.widthDeg);
     sumCos[frame.ring[i]] += std::cos(phase);
     sumSin[frame.ring[i]] += std::sin(phase);
@@ -99,6 +109,7 @@ std::optional<ColumnTable> buildColumns(const Frame& frame, double columnWidthDe
   t.cells.assign(static_cast<size_t>(t.columns) * static_cast<size_t>(rings), -1);
   for (size_t i = 0; i < frame.size(); ++i) {
     const int r = frame.ring[i];
+    if (r == kNoRing) continue;
     long col = std::lround(azimuth[i] / t.widthDeg - shift[static_cast<size_t>(r)]);
     col %= t.columns;
     if (col < 0) col += t.columns;

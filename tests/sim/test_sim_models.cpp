@@ -33,8 +33,8 @@ class TestSimModels : public QObject {
 
  private slots:
   void builtinSensorsParse() {
-    const std::vector<std::string> expected = {"hdl32e", "hokuyo_urg04lx", "mems_40x30",
-                                               "vlp16",  "vlp16_hires",    "vlp32c"};
+    const std::vector<std::string> expected = {"hdl32e", "hdl64e",      "hokuyo_urg04lx", "mems_40x30",
+                                               "os128",  "vlp16",       "vlp16_hires",    "vlp32c"};
     QCOMPARE(builtinSensorNames(), expected);
     for (const std::string& name : expected) {
       const SensorModel s = loadSensorModel(name);
@@ -43,6 +43,9 @@ class TestSimModels : public QObject {
       QCOMPARE(static_cast<size_t>(s.ringCount()), s.ringElevationsDeg().size());
     }
     QCOMPARE(loadSensorModel("hdl32e").lasers.size(), size_t(32));
+    QCOMPARE(loadSensorModel("hdl64e").lasers.size(), size_t(64));
+    QCOMPARE(loadSensorModel("os128").lasers.size(), size_t(128));
+    QCOMPARE(loadSensorModel("os128").columnsPerFrame(), int64_t(2048));
     QCOMPARE(loadSensorModel("vlp32c").lasers.size(), size_t(32));
     QVERIFY(loadSensorModel("vlp32c").isVelodyne());
     QVERIFY(!loadSensorModel("hokuyo_urg04lx").isVelodyne());

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "lidarbench/error.h"
+#include "lidarbench/plugin/capabilities.h"
 #include "lidarbench/plugin/plugin_registry.h"
 #include "lidarbench/util/json_writer.h"
 
@@ -98,6 +99,28 @@ ParameterSpec parseSpec(const QJsonObject& o, const QString& origin) {
   return s;
 }
 
+// "requires": frame capabilities the runner must provide (see plugin/capabilities.h).
+std::vector<std::string> parseRequires(const QJsonObject& o, const QString& where) {
+  std::vector<std::string> out;
+  const QJsonValue v = o.value(QLatin1String("requires"));
+  if (v.isUndefined()) return out;
+  if (!v.isArray())
+    throw Error(
+        QCoreApplication::translate("lb::PluginMetadata", "%1: metadata key 'requires' must be a list")
+            .arg(where)
+            .toStdString());
+  for (const QJsonValue& c : v.toArray()) {
+    const std::string name = c.toString().toStdString();
+    if (!isKnownCapability(name))
+      throw Error(QCoreApplication::translate("lb::PluginMetadata",
+                                              "%1: unknown capability '%2' in 'requires' (known: %3)")
+                      .arg(where, q(name), q(knownCapabilitiesText()))
+                      .toStdString());
+    out.push_back(name);
+  }
+  return out;
+}
+
 PluginInfo parseObject(const QJsonObject& o, const std::string& origin) {
   const QString w = q(origin);
   PluginInfo info;
@@ -126,6 +149,7 @@ PluginInfo parseObject(const QJsonObject& o, const std::string& origin) {
                         .toStdString());
   }
   info.schema = ParameterSchema(std::move(specs));
+  info.requiredCapabilities = parseRequires(o, w);
   return info;
 }
 
@@ -168,6 +192,11 @@ std::string pluginInfoJson(const PluginInfo& info, int indent) {
       .field("version", info.version)
       .field("category", info.category);
   w.field("description", info.description);
+  if (!info.requiredCapabilities.empty()) {
+    w.key("requires").beginArray();
+    for (const std::string& c : info.requiredCapabilities) w.value(c);
+    w.endArray();
+  }
   w.key("stages").beginArray();
   for (const StageInfo& s : info.stages)
     w.beginObject().field("id", s.id).field("label", s.label).endObject();

@@ -9,6 +9,7 @@
 #include "lidarbench/error.h"
 #include "lidarbench/eval/timing_stats.h"
 #include "lidarbench/frame_source.h"
+#include "lidarbench/plugin/capabilities.h"
 #include "lidarbench/plugin/preset.h"
 #include "lidarbench/util/json_writer.h"
 
@@ -39,9 +40,10 @@ AlgorithmSetup prepareAlgorithm(const PluginRegistry& registry, const std::strin
 Result runAlgorithm(Algorithm& algorithm, const PluginInfo& info, const Frame& frame,
                     const ParameterValues& params, RunContext& ctx) {
   ctx.clearTimings();
+  const std::optional<Frame> provided = provideCapabilities(info, frame, ctx);
   Result r;
   try {
-    r = algorithm.run(frame, params, ctx);
+    r = algorithm.run(provided ? *provided : frame, params, ctx);
   } catch (const Cancelled&) {
     throw;
   } catch (const std::exception& e) {

@@ -27,6 +27,9 @@ struct PluginInfo {
   int api = 0;
   std::vector<StageInfo> stages;
   ParameterSchema schema;
+  // Frame capabilities the plugin needs (metadata "requires", e.g. ["ring"]); the runner provides them
+  // before run() or refuses the frame with a message naming what is missing.
+  std::vector<std::string> requiredCapabilities;
   std::string path;  // file it was loaded from ("" for plugins built into the executable)
 };
 

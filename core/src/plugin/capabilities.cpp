@@ -1,0 +1,49 @@
+#include "lidarbench/plugin/capabilities.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+
+#include "lidarbench/error.h"
+#include "lidarbench/scan_structure.h"
+
+namespace lb {
+namespace {
+
+constexpr const char* kRing = "ring";
+
+bool needs(const PluginInfo& info, const char* capability) {
+  return std::find(info.requiredCapabilities.begin(), info.requiredCapabilities.end(), capability) !=
+         info.requiredCapabilities.end();
+}
+
+}  // namespace
+
+bool isKnownCapability(const std::string& name) {
+  return name == kRing;
+}
+
+std::string knownCapabilitiesText() {
+  return kRing;
+}
+
+std::optional<Frame> provideCapabilities(const PluginInfo& info, const Frame& frame, const RunContext& ctx) {
+  if (!needs(info, kRing) || frame.has(Frame::kRing) || frame.empty()) return std::nullopt;
+  std::vector<double> elevations;
+  if (ctx.sensor()) elevations = ctx.sensor()->elevationsDeg;
+  std::string why;
+  const std::optional<ScanStructure> s = reconstructScanStructure(frame, elevations, &why);
+  if (!s)
+    throw Error(QCoreApplication::translate("lb::Capabilities",
+                                            "%1 frame %2 has no ring field and its points do not come from a "
+                                            "spinning sensor at the origin (%3): %4 needs per-laser rings")
+                    .arg(QString::fromStdString(frame.sourceName))
+                    .arg(frame.index)
+                    .arg(QString::fromStdString(why), QString::fromStdString(info.id))
+                    .toStdString());
+  Frame out = frame;
+  applyScanStructure(out, *s);
+  return out;
+}
+
+}  // namespace lb

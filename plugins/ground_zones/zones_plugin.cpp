@@ -1,0 +1,114 @@
+// ground.zones: region-wise ground planes on a concentric zone model (Patchwork / Patchwork++ ideas).
+#include <QCoreApplication>
+#include <QObject>
+
+#include "geometry.h"
+#include "lidarbench/class_table.h"
+#include "lidarbench/error.h"
+#include "lidarbench/plugin/algorithm.h"
+#include "plugin_util.h"
+#include "zones.h"
+
+namespace lb::plugin {
+namespace {
+
+ZoneOptions optionsFrom(const ParameterValues& p) {
+  ZoneOptions o;
+  o.sensorHeight = p.getDouble("sensor_height");
+  o.minRange = p.getDouble("min_range");
+  o.maxRange = p.getDouble("max_range");
+  o.zoneEdges = {p.getDouble("zone1_start"), p.getDouble("zone2_start"), p.getDouble("zone3_start")};
+  for (int z = 0; z < 4; ++z) {
+    o.rings[static_cast<size_t>(z)] = static_cast<int>(p.getInt("rings_zone" + std::to_string(z)));
+    o.sectors[static_cast<size_t>(z)] = static_cast<int>(p.getInt("sectors_zone" + std::to_string(z)));
+  }
+  o.numLpr = static_cast<int>(p.getInt("num_lpr"));
+  o.thSeeds = p.getDouble("th_seeds");
+  o.thDist = p.getDouble("th_dist");
+  o.numIter = static_cast<int>(p.getInt("num_iter"));
+  o.uprightness = std::cos(p.getDouble("max_slope") * M_PI / 180.0);
+  o.minPoints = static_cast<int>(p.getInt("min_points"));
+  o.elevationMargin = p.getDouble("elevation_margin");
+  o.stepTolerance = p.getDouble("step_tolerance");
+  o.stepGrade = p.getDouble("step_grade");
+  o.level = p.getBool("level");
+  o.maxTiltDeg = p.getDouble("max_tilt");
+  o.noiseDepth = p.getDouble("noise_depth");
+  o.maxAbove = p.getDouble("max_above");
+  return o;
+}
+
+class ZonesGround : public Algorithm {
+ public:
+  Result run(const Frame& frame, const ParameterValues& params, RunContext& ctx) override {
+    if (frame.empty())
+      return emptyResult(frame, QCoreApplication::translate("lb::GroundZones", "empty frame").toStdString());
+    if (!allFinite(frame))
+      return emptyResult(
+          frame, QCoreApplication::translate("lb::GroundZones", "frame has NaN or infinite coordinates")
+                     .toStdString());
+    ZoneOptions o = optionsFrom(params);
+    // A frame in world coordinates (relative to a non-zero origin, as the simulator's power-line scenes)
+    // has its sensor where the source's pose says; other frames are in the sensor's own coordinates.
+    const bool world = frame.origin != Vec3d{0.0, 0.0, 0.0};
+    if (world && ctx.sensor())
+      o.sensorPosition = {ctx.sensor()->pose.x, ctx.sensor()->pose.y, ctx.sensor()->pose.z};
+    if (!(o.minRange < o.zoneEdges[0] && o.zoneEdges[0] < o.zoneEdges[1] && o.zoneEdges[1] < o.zoneEdges[2] &&
+          o.zoneEdges[2] < o.maxRange))
+      throw Error(
+          QCoreApplication::translate(
+              "lb::GroundZones",
+              "ground.zones: the zones need min_range < zone1_start < zone2_start < zone3_start < max_range")
+              .toStdString());
+    ZoneSegmenter seg(frame, o);
+    {
+      auto scope = ctx.stage("level");
+      seg.level();
+    }
+    {
+      auto scope = ctx.stage("zones");
+      seg.bin();
+    }
+    ctx.checkCancelled();
+    {
+      auto scope = ctx.stage("fit");
+      seg.fit();
+    }
+    ZoneOutput out;
+    {
+      auto scope = ctx.stage("classify");
+      out = seg.classify();
+    }
+    Result r;
+    std::vector<uint16_t> cls(frame.size(), kUnlabeled);
+    for (uint32_t i : out.ground) cls[i] = kGround;
+    for (uint32_t i : out.noise) cls[i] = kNoise;
+    r.scalars["tilt_deg"] = out.tiltDeg;
+    r.scalars["sensor_height"] = out.sensorHeight;
+    r.scalars["regions"] = out.regions;
+    r.scalars["ground_regions"] = out.groundRegions;
+    r.scalars["inherited_regions"] = out.inheritedRegions;
+    r.scalars["noise_points"] = static_cast<double>(out.noise.size());
+    addStageCount(r, "level", static_cast<int64_t>(frame.size()));
+    addStageCount(r, "zones", static_cast<int64_t>(frame.size() - out.noise.size()));
+    addStageCount(r, "fit", out.groundRegions);
+    addStage(r, "classify", std::move(out.ground));
+    r.pointClass = std::move(cls);
+    return r;
+  }
+};
+
+}  // namespace
+
+class ZonesGroundPlugin : public QObject, public AlgorithmPlugin {
+  Q_OBJECT
+  Q_PLUGIN_METADATA(IID LB_ALGORITHM_IID FILE "metadata.json")
+  Q_INTERFACES(lb::AlgorithmPlugin)
+
+ public:
+  std::unique_ptr<Algorithm> create() const override { return std::make_unique<ZonesGround>(); }
+};
+
+}  // namespace lb::plugin
+
+#include "zones_plugin.moc"
