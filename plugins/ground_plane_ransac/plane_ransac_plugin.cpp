@@ -1,68 +1,73 @@
-// ground.plane_ransac: PCL SACMODEL_PLANE / SACMODEL_PERPENDICULAR_PLANE RANSAC; inliers are ground.
-#include <pcl/ModelCoefficients.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
-
+// ground.plane_ransac: a RANSAC ground plane (the SACMODEL_PLANE / SACMODEL_PERPENDICULAR_PLANE model of
+// the idler and obstacle papers) with adaptive stopping; inliers are ground. Own code, not PCL's
+// SACSegmentation: PCL samples through the process-wide rand() (a data race between two instances on two
+// threads), warns on every collinear sample and runs to its iteration cap on large clouds with many
+// no-return points; the model, threshold and least-squares refinement are the same.
+#include <QCoreApplication>
 #include <QObject>
 #include <cmath>
-#include <cstdlib>
 
+#include "adaptive_ransac.h"
+#include "geometry.h"
 #include "lidarbench/class_table.h"
 #include "lidarbench/plugin/algorithm.h"
-#include "geometry.h"
-#include "pcl_cloud.h"
 #include "plugin_util.h"
 
 namespace lb::plugin {
 namespace {
 
+constexpr float kNoReturn = 0.01f;  // metres: a point this close to the sensor is a no-return (Ouster zero)
+
+QString tr(const char* text) {
+  return QCoreApplication::translate("lb::GroundPlaneRansac", text);
+}
+
 class PlaneRansac : public Algorithm {
  public:
   Result run(const Frame& frame, const ParameterValues& params, RunContext& ctx) override {
-    if (frame.size() < 3) return emptyResult(frame, "fewer than 3 points: no plane can be fitted");
-    if (!allFinite(frame)) return emptyResult(frame, "frame has NaN or infinite coordinates");
-    auto cloud = toPcl(frame);
-    pcl::ModelCoefficients coeffs;
-    pcl::PointIndices inliers;
+    if (!allFinite(frame)) return emptyResult(frame, tr("frame has NaN or infinite coordinates").toStdString());
+    std::vector<uint32_t> candidates;
+    std::optional<AdaptiveRansacResult> fit;
     {
       auto scope = ctx.stage("ransac");
-      std::srand(static_cast<unsigned>(params.getInt("seed")));  // PCL's RANSAC samples with rand()
-      pcl::SACSegmentation<pcl::PointXYZ> seg;
-      seg.setOptimizeCoefficients(true);
-      seg.setMethodType(pcl::SAC_RANSAC);
-      seg.setDistanceThreshold(params.getDouble("distance_threshold"));
-      seg.setMaxIterations(static_cast<int>(params.getInt("max_iterations")));
+      candidates.reserve(frame.size());
+      for (size_t i = 0; i < frame.size(); ++i)
+        if (frame.x[i] * frame.x[i] + frame.y[i] * frame.y[i] + frame.z[i] * frame.z[i] >= kNoReturn * kNoReturn)
+          candidates.push_back(static_cast<uint32_t>(i));
+      if (candidates.size() < 3)
+        return emptyResult(frame, tr("fewer than 3 points with a return: no plane can be fitted").toStdString());
+      AdaptiveRansacOptions o;
+      o.threshold = params.getDouble("distance_threshold");
+      o.maxIterations = static_cast<int>(params.getInt("max_iterations"));
+      o.confidence = params.getDouble("confidence");
+      o.scoringPoints = static_cast<size_t>(params.getInt("scoring_points"));
+      o.seed = static_cast<uint64_t>(params.getInt("seed"));
       const std::string& axis = params.getChoice("axis");
-      if (axis == "none") {
-        seg.setModelType(pcl::SACMODEL_PLANE);
-      } else {
-        seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
-        seg.setAxis(Eigen::Vector3f(axis == "x" ? 1.f : 0.f, axis == "y" ? 1.f : 0.f, axis == "z" ? 1.f : 0.f));
-        seg.setEpsAngle(params.getDouble("eps_angle") * M_PI / 180.0);
+      if (axis != "none") {
+        o.axis[0] = axis == "x" ? 1 : 0;
+        o.axis[1] = axis == "y" ? 1 : 0;
+        o.axis[2] = axis == "z" ? 1 : 0;
+        o.maxAxisAngleDeg = params.getDouble("eps_angle");
       }
-      seg.setInputCloud(cloud);
-      seg.segment(inliers, coeffs);
+      fit = adaptiveRansacPlane(frame, candidates, o);
     }
-    if (inliers.indices.empty() || coeffs.values.size() < 4) return emptyResult(frame, "no ground plane found");
+    if (!fit)
+      return emptyResult(frame,
+                         tr("no ground plane: every sample was collinear or outside the axis constraint").toStdString());
     Result r;
     std::vector<uint16_t> cls(frame.size(), kUnlabeled);
-    std::vector<uint32_t> ground;
     {
       auto scope = ctx.stage("classify");
-      ground.reserve(inliers.indices.size());
-      for (int i : inliers.indices) {
-        cls[static_cast<size_t>(i)] = kGround;
-        ground.push_back(static_cast<uint32_t>(i));
-      }
+      for (uint32_t i : fit->inliers) cls[i] = kGround;
     }
-    const auto plane = planeFromCoefficients(coeffs.values[0], coeffs.values[1], coeffs.values[2], coeffs.values[3]);
-    if (!plane) return emptyResult(frame, "degenerate ground plane");
-    r.planes.push_back(planeOverlay("ground", *plane, frame, ground, 10.0));
-    r.scalars["inliers"] = static_cast<double>(ground.size());
-    r.scalars["normal_tilt_deg"] = plane->tiltDeg();
-    addStageCount(r, "ransac", static_cast<int64_t>(frame.size()));
-    addStage(r, "classify", std::move(ground));
+    r.planes.push_back(planeOverlay("ground", fit->plane, frame, fit->inliers, 10.0));
+    r.scalars["inliers"] = static_cast<double>(fit->inliers.size());
+    r.scalars["normal_tilt_deg"] = fit->plane.tiltDeg();
+    r.scalars["ransac_iterations"] = fit->iterations;
+    r.scalars["degenerate_samples"] = fit->degenerate;
+    r.scalars["no_return_points"] = static_cast<double>(frame.size() - candidates.size());
+    addStageCount(r, "ransac", static_cast<int64_t>(candidates.size()));
+    addStage(r, "classify", std::move(fit->inliers));
     r.pointClass = std::move(cls);
     return r;
   }
