@@ -65,7 +65,8 @@ int neededIterations(double w, double confidence) {
 
 }  // namespace
 
-std::optional<AdaptiveRansacResult> adaptiveRansacPlane(const Frame& frame, std::span<const uint32_t> candidates,
+std::optional<AdaptiveRansacResult> adaptiveRansacPlane(const Frame& frame,
+                                                        std::span<const uint32_t> candidates,
                                                         const AdaptiveRansacOptions& o) {
   const size_t n = candidates.size();
   if (n < 3) return std::nullopt;
@@ -86,7 +87,8 @@ std::optional<AdaptiveRansacResult> adaptiveRansacPlane(const Frame& frame, std:
   int needed = o.maxIterations;
   while (r.iterations < std::min(needed, o.maxIterations)) {
     ++r.iterations;
-    const uint32_t i0 = candidates[rng.below(n)], i1 = candidates[rng.below(n)], i2 = candidates[rng.below(n)];
+    const uint32_t i0 = candidates[rng.below(n)], i1 = candidates[rng.below(n)],
+                   i2 = candidates[rng.below(n)];
     const auto h = (i0 == i1 || i1 == i2 || i0 == i2) ? std::nullopt : planeThrough(frame, i0, i1, i2);
     if (!h) {
       ++r.degenerate;
@@ -100,7 +102,8 @@ std::optional<AdaptiveRansacResult> adaptiveRansacPlane(const Frame& frame, std:
     if (count > bestCount) {
       bestCount = count;
       best = h;
-      needed = neededIterations(static_cast<double>(count) / static_cast<double>(scoring.size()), o.confidence);
+      needed =
+          neededIterations(static_cast<double>(count) / static_cast<double>(scoring.size()), o.confidence);
     }
   }
   if (!best) return std::nullopt;

@@ -14,9 +14,9 @@
 namespace lb::plugin {
 
 struct AdaptiveRansacOptions {
-  double threshold = 0.05;    // metres
-  int maxIterations = 1000;   // hypotheses at most (degenerate draws included)
-  double confidence = 0.99;   // of having drawn one all-inlier sample
+  double threshold = 0.05;       // metres
+  int maxIterations = 1000;      // hypotheses at most (degenerate draws included)
+  double confidence = 0.99;      // of having drawn one all-inlier sample
   size_t scoringPoints = 20000;  // hypotheses are scored on this many points (0 = all)
   uint64_t seed = 1;
   // Optional constraint: the normal within maxAxisAngleDeg of `axis` (unit); none when axis is zero.
@@ -33,7 +33,8 @@ struct AdaptiveRansacResult {
 };
 
 // RANSAC over the frame points at `candidates`; nullopt when no valid model was found.
-std::optional<AdaptiveRansacResult> adaptiveRansacPlane(const Frame& frame, std::span<const uint32_t> candidates,
+std::optional<AdaptiveRansacResult> adaptiveRansacPlane(const Frame& frame,
+                                                        std::span<const uint32_t> candidates,
                                                         const AdaptiveRansacOptions& options);
 
 }  // namespace lb::plugin

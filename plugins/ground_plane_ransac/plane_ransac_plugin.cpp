@@ -25,17 +25,20 @@ QString tr(const char* text) {
 class PlaneRansac : public Algorithm {
  public:
   Result run(const Frame& frame, const ParameterValues& params, RunContext& ctx) override {
-    if (!allFinite(frame)) return emptyResult(frame, tr("frame has NaN or infinite coordinates").toStdString());
+    if (!allFinite(frame))
+      return emptyResult(frame, tr("frame has NaN or infinite coordinates").toStdString());
     std::vector<uint32_t> candidates;
     std::optional<AdaptiveRansacResult> fit;
     {
       auto scope = ctx.stage("ransac");
       candidates.reserve(frame.size());
       for (size_t i = 0; i < frame.size(); ++i)
-        if (frame.x[i] * frame.x[i] + frame.y[i] * frame.y[i] + frame.z[i] * frame.z[i] >= kNoReturn * kNoReturn)
+        if (frame.x[i] * frame.x[i] + frame.y[i] * frame.y[i] + frame.z[i] * frame.z[i] >=
+            kNoReturn * kNoReturn)
           candidates.push_back(static_cast<uint32_t>(i));
       if (candidates.size() < 3)
-        return emptyResult(frame, tr("fewer than 3 points with a return: no plane can be fitted").toStdString());
+        return emptyResult(frame,
+                           tr("fewer than 3 points with a return: no plane can be fitted").toStdString());
       AdaptiveRansacOptions o;
       o.threshold = params.getDouble("distance_threshold");
       o.maxIterations = static_cast<int>(params.getInt("max_iterations"));
@@ -52,8 +55,9 @@ class PlaneRansac : public Algorithm {
       fit = adaptiveRansacPlane(frame, candidates, o);
     }
     if (!fit)
-      return emptyResult(frame,
-                         tr("no ground plane: every sample was collinear or outside the axis constraint").toStdString());
+      return emptyResult(
+          frame,
+          tr("no ground plane: every sample was collinear or outside the axis constraint").toStdString());
     Result r;
     std::vector<uint16_t> cls(frame.size(), kUnlabeled);
     {

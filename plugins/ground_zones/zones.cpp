@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr size_t kLevelSample = 4000;  // points used to estimate the ground orientation
-constexpr double kLevelRadius = 25.0;   // … within this horizontal distance (metres)
+constexpr double kLevelRadius = 25.0;  // … within this horizontal distance (metres)
 constexpr int kLevelIterations = 200;
 constexpr double kMaxStepRun = 10.0;    // metres of run over which the grade allowance grows
 constexpr float kBelowDepth = 0.5f;     // points this far below a ground plane are not ground

@@ -2,6 +2,7 @@ lb_add_qt_test(NAME test_core_model SOURCES test_model.cpp LABELS core LIBRARIES
 lb_add_qt_test(NAME test_core_base SOURCES test_base.cpp LABELS core)
 lb_add_qt_test(NAME test_core_plugin_api SOURCES test_plugin_api.cpp LABELS core)
 lb_add_qt_test(NAME test_core_dataset SOURCES test_dataset.cpp LABELS core)
+lb_add_qt_test(NAME test_core_scan_structure SOURCES test_scan_structure.cpp LABELS core)
 
 # Plugins for the registry's refusal rules, outside the built-in plugin directory.
 set(test_plugin_dir "${CMAKE_BINARY_DIR}/tests/test_plugins")

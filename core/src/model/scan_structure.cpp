@@ -13,8 +13,10 @@ constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 constexpr float kNoReturnRange = 0.05f;  // a point this close to the sensor is a "no return" (Ouster zeros)
 constexpr int kMaxRings = 256;
 constexpr size_t kMinPoints = 100;
-constexpr int kMinCoveredDegrees = 90;  // a spinning sensor at the origin sees all around it
-constexpr double kBinDeg = 0.02;        // elevation histogram resolution
+constexpr int kMinCoveredDegrees = 90;    // a spinning sensor at the origin sees all around it
+constexpr double kBinDeg = 0.02;          // elevation histogram resolution
+constexpr float kFullWeightRange = 3.0f;  // metres
+constexpr double kMinPeakShare = 0.05;    // of the taller neighbouring peak
 // Rings are tight when the points sit near their laser's elevation: the deviation from the ring centre,
 // divided by half the gap to the nearest other ring, has a median below this (uniformly spread
 // elevations, as of an airborne tile, give 0.5).
@@ -23,7 +25,7 @@ constexpr double kTightP90 = 0.6;
 
 struct Polar {
   std::vector<uint32_t> index;  // points with a return
-  std::vector<float> elevation, azimuth;
+  std::vector<float> elevation, azimuth, range;
 };
 
 Polar polarOf(const Frame& f) {
@@ -31,6 +33,7 @@ Polar polarOf(const Frame& f) {
   p.index.reserve(f.size());
   p.elevation.reserve(f.size());
   p.azimuth.reserve(f.size());
+  p.range.reserve(f.size());
   for (size_t i = 0; i < f.size(); ++i) {
     const float x = f.x[i], y = f.y[i], z = f.z[i];
     const float r2 = x * x + y * y;
@@ -41,6 +44,7 @@ Polar polarOf(const Frame& f) {
     p.index.push_back(static_cast<uint32_t>(i));
     p.elevation.push_back(static_cast<float>(std::atan2(z, std::sqrt(r2)) * kDegPerRad));
     p.azimuth.push_back(a);
+    p.range.push_back(std::sqrt(r2 + z * z));
   }
   return p;
 }
@@ -178,13 +182,25 @@ std::optional<std::vector<uint16_t>> ringsFromElevationClusters(const Polar& p, 
   auto binOf = [&](double e) {
     return std::clamp(static_cast<int>(std::lround((e + 90.0) / kBinDeg)), 0, bins - 1);
   };
-  for (float e : p.elevation) raw[static_cast<size_t>(binOf(e))] += 1.0;
+  // Near points weigh less: a laser's vertical offset from the optical centre moves their elevation
+  // (11 mm is 0.6° at 1 m on a VLP-16), spreading stray specks beside the laser's peak.
+  for (size_t j = 0; j < p.elevation.size(); ++j)
+    raw[static_cast<size_t>(binOf(p.elevation[j]))] += std::min(1.0f, p.range[j] / kFullWeightRange);
   const double kernel[5] = {1, 2, 3, 2, 1};
   for (int b = 0; b < bins; ++b)
     for (int k = -2; k <= 2; ++k)
       if (b + k >= 0 && b + k < bins)
         h[static_cast<size_t>(b)] += kernel[k + 2] * raw[static_cast<size_t>(b + k)] / 9.0;
-  const std::vector<int> peaks = histogramPeaks(h);
+  std::vector<int> peaks = histogramPeaks(h);
+  // A speck beside a laser's peak (its near points) is no laser of its own.
+  std::vector<int> kept;
+  for (size_t k = 0; k < peaks.size(); ++k) {
+    double neighbour = 0;
+    if (k > 0) neighbour = std::max(neighbour, h[static_cast<size_t>(peaks[k - 1])]);
+    if (k + 1 < peaks.size()) neighbour = std::max(neighbour, h[static_cast<size_t>(peaks[k + 1])]);
+    if (h[static_cast<size_t>(peaks[k])] >= kMinPeakShare * neighbour) kept.push_back(peaks[k]);
+  }
+  peaks = std::move(kept);
   if (peaks.size() < 2 || peaks.size() > kMaxRings) return std::nullopt;
   std::vector<double> bounds, centres;
   for (size_t k = 0; k < peaks.size(); ++k) {
