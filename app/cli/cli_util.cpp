@@ -176,6 +176,8 @@ int64_t forEachFrame(FrameSource& source, const FrameLoopOptions& options,
                      const std::function<void(Frame&)>& fn) {
   Progress progress(options.what);
   int64_t done = 0;
+  if (source.kind() == FrameSource::Kind::Live && options.range)
+    recordingFrameTotal(source, options);  // refuses --shard on a live stream
   if (source.kind() == FrameSource::Kind::Live) {
     if (options.seconds <= 0 && !options.frames)
       throw UsageError(
@@ -206,17 +208,28 @@ int64_t forEachFrame(FrameSource& source, const FrameLoopOptions& options,
                             .arg(rejected)));
     return done;
   }
+  const int64_t total = recordingFrameTotal(source, options);
+  const auto [first, end] = options.range.value_or(std::pair<int64_t, int64_t>{0, total});
+  for (int64_t i = first; i < end; ++i) {
+    Frame frame = source.readFrame(i);
+    fn(frame);
+    progress.update(++done, end - first);
+  }
+  return done;
+}
+
+int64_t recordingFrameTotal(const FrameSource& source, const FrameLoopOptions& options) {
+  if (source.kind() == FrameSource::Kind::Live)
+    throw UsageError(
+        toStd(QCoreApplication::translate(
+                  "lb::cli", "%1: --shard needs a recording or simulated source, not a live stream")
+                  .arg(QString::fromStdString(source.name()))));
   std::optional<int64_t> total = source.frameCount();
   if (options.frames) total = total ? std::min(*total, *options.frames) : *options.frames;
   if (!total)
     throw UsageError(toStd(QCoreApplication::translate("lb::cli", "%1: an unbounded source needs --frames N")
                                .arg(QString::fromStdString(source.name()))));
-  for (int64_t i = 0; i < *total; ++i) {
-    Frame frame = source.readFrame(i);
-    fn(frame);
-    progress.update(++done, total);
-  }
-  return done;
+  return *total;
 }
 
 Progress::Progress(std::string what) : what_(std::move(what)), tty_(::isatty(STDERR_FILENO) == 1) {}

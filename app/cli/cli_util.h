@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lidarbench/frame_source.h"
@@ -47,7 +48,12 @@ struct FrameLoopOptions {
   std::optional<int64_t> frames;
   double seconds = 0;  // live sources: stop after this long (required for udp://)
   std::string what;    // progress label
+  // Only frames [first, end) of the N frames (--shard); not for live sources.
+  std::optional<std::pair<int64_t, int64_t>> range;
 };
+// The number of frames a recording or generated source yields under `options` (all of them, or --frames);
+// UsageError for a live or unbounded source.
+int64_t recordingFrameTotal(const FrameSource& source, const FrameLoopOptions& options);
 int64_t forEachFrame(FrameSource& source, const FrameLoopOptions& options,
                      const std::function<void(Frame&)>& fn);
 FrameLoopOptions loopOptions(const QCommandLineParser& parser, const char* what);

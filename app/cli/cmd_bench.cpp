@@ -1,5 +1,8 @@
 // lidarbench-cli bench ALGO SOURCE [--set k=v]… [--frames N] [--repeat R] [--json F]
-// Runs every frame R times; the timing statistics are over all runs (frames × R).
+// Runs every frame R times; the timing statistics are over all runs (frames × R). Besides the wall time
+// of each call (total = named stages + other) it reports the processor time the process spent in it.
+#include <time.h>
+
 #include <iostream>
 
 #include "cli_util.h"
@@ -10,6 +13,16 @@
 #include "report_table.h"
 
 namespace lb::cli {
+namespace {
+
+// CPU time of the whole process (all threads: plugins may run in parallel), milliseconds.
+double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+}  // namespace
 
 int runBench(const QStringList& args) {
   QCommandLineParser parser;
@@ -28,17 +41,23 @@ int runBench(const QStringList& args) {
   AlgorithmSetup setup = algorithmFrom(parser, toStd(pos[0]));
   auto source = openSource(toStd(pos[1]), sourceOptions(parser));
   TimingStats stats(setup.info.stages);
+  RunningStats cpu;
   RunContext ctx;
   ctx.setSensor(source->sensor());
   int64_t points = 0;
   const int64_t frames = forEachFrame(*source, loopOptions(parser, "bench"), [&](Frame& frame) {
     points += static_cast<int64_t>(frame.size());
-    for (int64_t r = 0; r < repeat; ++r)
-      stats.add(runAlgorithm(*setup.algorithm, setup.info, frame, setup.parameters, ctx));
+    for (int64_t r = 0; r < repeat; ++r) {
+      const double cpuStart = processCpuMs();
+      Result result = runAlgorithm(*setup.algorithm, setup.info, frame, setup.parameters, ctx);
+      cpu.add(processCpuMs() - cpuStart);
+      stats.add(result);
+    }
   });
   const double pointsPerFrame = frames > 0 ? static_cast<double>(points) / static_cast<double>(frames) : 0.0;
   if (!jsonOut.empty())
-    writeOutput(jsonOut, benchJson(setup.info, setup.parameters, frames, repeat, pointsPerFrame, stats));
+    writeOutput(jsonOut,
+                benchJson(setup.info, setup.parameters, frames, repeat, pointsPerFrame, stats, &cpu));
   if (jsonOut == "-") return 0;
 
   const double meanMs = stats.total().mean();
@@ -49,9 +68,13 @@ int runBench(const QStringList& args) {
                          .arg(QString::fromStdString(formatFixed(pointsPerFrame, 0))))
             << "\n";
   if (meanMs > 0) {
-    std::cout << toStd(tr("throughput: %1 frames/s, %2 points/s (from the mean total stage time)")
+    std::cout << toStd(tr("throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)")
                            .arg(QString::fromStdString(formatFixed(1000.0 / meanMs, 1)),
                                 QString::fromStdString(formatFixed(pointsPerFrame * 1000.0 / meanMs, 0))))
+              << "\n";
+    std::cout << toStd(tr("processor time: %1 ms per call (mean, all threads), %2 x the wall time")
+                           .arg(QString::fromStdString(formatFixed(cpu.mean(), 3)),
+                                QString::fromStdString(formatFixed(cpu.mean() / meanMs, 2))))
               << "\n";
   }
   std::cout << timingTable(stats);

@@ -1,5 +1,6 @@
 // lidarbench-cli eval ALGO SOURCE [--labels DIR] [--set k=v]… [--preset FILE] [--frames N] [--match-radius M]
 //   [--roi SPEC]… [--channel-segment ZLOW,ZHIGH] [--sensor NAME --pose P] [--json F] [--csv F] [--markdown F]
+//   [--shard I/N --out DIR]
 #include <filesystem>
 #include <iostream>
 
@@ -11,6 +12,7 @@
 #include "lidarbench/eval/sensor_models.h"
 #include "lidarbench/util/text.h"
 #include "report_table.h"
+#include "shard_parts.h"
 
 namespace fs = std::filesystem;
 
@@ -66,7 +68,13 @@ int runEval(const QStringList& args) {
                     QStringLiteral("F")});
   parser.addOption({QStringLiteral("markdown"), tr("Write a Markdown report to F ('-' = standard output)."),
                     QStringLiteral("F")});
+  addShardOption(parser);
+  parser.addOption({QStringLiteral("out"), tr("With --shard: the part directory for 'lidarbench-cli merge'."),
+                    QStringLiteral("DIR")});
   if (!parseCommand(parser, args, specOf("eval"), 2, 2)) return 0;
+  const std::string partOut = toStd(parser.value(QStringLiteral("out")));
+  if (parser.isSet(QStringLiteral("shard")) != !partOut.empty())
+    throw UsageError(toStd(tr("eval: --shard I/N and --out DIR go together (--out is the part directory)")));
   const QStringList pos = parser.positionalArguments();
 
   EvalOptions options;
@@ -102,7 +110,10 @@ int runEval(const QStringList& args) {
   Evaluator evaluator(setup.info, options);
   RunContext ctx;
   ctx.setSensor(sensor);
-  forEachFrame(*source, loopOptions(parser, "eval"), [&](Frame& frame) {
+  FrameLoopOptions loop = loopOptions(parser, "eval");
+  const std::optional<ShardPlan> shard = planShard(parser, *source, loop);
+  std::map<int64_t, std::vector<StageOutput>> stagePoints;  // what a merge of the parts replays
+  forEachFrame(*source, loop, [&](Frame& frame) {
     std::optional<FrameLabels> truth =
         labelsDir.empty() ? source->truth(frame) : loadDatasetLabels(labelsDir, frame.index, frame, classes);
     if (!truth) {
@@ -117,7 +128,12 @@ int runEval(const QStringList& args) {
     }
     Result r = runAlgorithm(*setup.algorithm, setup.info, frame, setup.parameters, ctx);
     evaluator.add(frame, r, *truth);
+    if (shard) stagePoints[frame.index] = r.stages;
   });
+  if (shard)
+    writeEvalPart(partOut,
+                  {evaluator, setup, classes, toStd(pos[1]),
+                   partHeader("eval", *shard, setup, toStd(pos[1]), parser), std::move(stagePoints)});
 
   const EvalReportInput report{evaluator, setup.parameters, classes, toStd(pos[1])};
   if (!jsonOut.empty()) writeOutput(jsonOut, evalJson(report));

@@ -1,4 +1,4 @@
-// lidarbench-cli run ALGO SOURCE --out DIR [--set k=v]… [--preset FILE] [--frames N]
+// lidarbench-cli run ALGO SOURCE --out DIR [--set k=v]… [--preset FILE] [--frames N] [--shard I/N]
 #include <QCoreApplication>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "lidarbench/eval/timing_stats.h"
 #include "lidarbench/util/text.h"
 #include "report_table.h"
+#include "shard_parts.h"
 
 namespace lb::cli {
 
@@ -21,6 +22,7 @@ int runRun(const QStringList& args) {
   addAlgorithmOptions(parser);
   addFrameOptions(parser);
   addDecoderOptions(parser);
+  addShardOption(parser);
   if (!parseCommand(parser, args, specOf("run"), 2, 2)) return 0;
   const QStringList pos = parser.positionalArguments();
   const std::string out = toStd(parser.value(QStringLiteral("out")));
@@ -35,12 +37,20 @@ int runRun(const QStringList& args) {
   RunContext ctx;
   ctx.setSensor(source->sensor());
   int64_t points = 0;
-  const int64_t frames = forEachFrame(*source, loopOptions(parser, "run"), [&](Frame& frame) {
-    runAndWritePredictions(setup, frame, ctx, stats, writer);
+  FrameLoopOptions loop = loopOptions(parser, "run");
+  const std::optional<ShardPlan> shard = planShard(parser, *source, loop);
+  std::map<int64_t, std::vector<StageOutput>> stagePoints;  // what a merge of the parts replays
+  const int64_t frames = forEachFrame(*source, loop, [&](Frame& frame) {
+    const Result r = runAndWritePredictions(setup, frame, ctx, stats, writer);
+    if (shard) stagePoints[frame.index] = r.stages;
     points += static_cast<int64_t>(frame.size());
   });
 
   writer.writeText("summary.json", runSummaryJson(setup.info, setup.parameters, frames, stats));
+  if (shard) {
+    writer.writeText("part_state.json", jsonText(runPartState(stats, stagePoints)));
+    writer.writeText("part.json", jsonText(partHeader("run", *shard, setup, toStd(pos[1]), parser)));
+  }
   writer.commit();
 
   std::cout << toStd(QCoreApplication::translate("lb::cli", "%1 on %2: %3 frames, %4 points -> %5")

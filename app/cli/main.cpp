@@ -18,20 +18,21 @@ int runSimulate(const QStringList& args);
 int runConvert(const QStringList& args);
 int runRecord(const QStringList& args);
 int runReplay(const QStringList& args);
+int runMerge(const QStringList& args);
 
 const std::vector<CommandSpec>& commands() {
   static const std::vector<CommandSpec> list = {
       {"plugins", "plugins [--json]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "List the algorithm plugins, their stages and parameters."),
        runPlugins},
-      {"run", "run ALGO SOURCE --out DIR [--set k=v]... [--preset FILE] [--frames N]",
+      {"run", "run ALGO SOURCE --out DIR [--set k=v]... [--preset FILE] [--frames N] [--shard I/N]",
        QT_TRANSLATE_NOOP("lb::cli::commands",
                          "Run an algorithm over a source and write its predictions as a dataset."),
        runRun},
       {"eval",
        "eval ALGO SOURCE [--labels DIR] [--set k=v]... [--preset FILE] [--frames N] [--match-radius M] "
        "[--roi SPEC]... [--channel-segment ZLOW,ZHIGH] [--sensor NAME --pose P] [--json F] [--csv F] "
-       "[--markdown F]",
+       "[--markdown F] [--shard I/N --out DIR]",
        QT_TRANSLATE_NOOP("lb::cli::commands",
                          "Score an algorithm against labels: TP/FP/FN, precision, recall, timings."),
        runEval},
@@ -56,6 +57,11 @@ const std::vector<CommandSpec>& commands() {
        QT_TRANSLATE_NOOP("lb::cli::commands", "Record live Velodyne packets to a pcap file."), runRecord},
       {"replay", "replay FILE.pcap --to udp://ADDR:PORT [--rate R] [--loop]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Send a capture's packets at their recorded pace."), runReplay},
+      {"merge", "merge DIR... --out DIR",
+       QT_TRANSLATE_NOOP(
+           "lb::cli::commands",
+           "Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result."),
+       runMerge},
   };
   return list;
 }

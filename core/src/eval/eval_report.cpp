@@ -291,7 +291,8 @@ std::string evalMarkdown(const EvalReportInput& in) {
 }
 
 std::string benchJson(const PluginInfo& plugin, const ParameterValues& parameters, int64_t frames,
-                      int64_t repeat, double pointsPerFrame, const TimingStats& timing) {
+                      int64_t repeat, double pointsPerFrame, const TimingStats& timing,
+                      const RunningStats* cpuMs) {
   JsonWriter w;
   w.beginObject();
   w.field("algorithm", plugin.id);
@@ -300,6 +301,12 @@ std::string benchJson(const PluginInfo& plugin, const ParameterValues& parameter
   w.field("frames", frames).field("repeat", repeat).field("points_per_frame", pointsPerFrame);
   w.key("timing");
   timing.writeTimingJson(w);
+  if (cpuMs) {
+    w.key("cpu").beginObject();
+    w.field("min_ms", cpuMs->min()).field("max_ms", cpuMs->max()).field("mean_ms", cpuMs->mean());
+    w.field("std_ms", cpuMs->std());
+    w.endObject();
+  }
   w.endObject();
   return w.str() + "\n";
 }

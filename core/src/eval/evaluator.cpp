@@ -59,6 +59,13 @@ const FrameEvaluation& Evaluator::add(const Frame& frame, const Result& result, 
   return frames_[frame.index] = std::move(e);
 }
 
+void Evaluator::restore(FrameEvaluation evaluation) {
+  if (evaluation.detections > 0) anyObjects_ = true;
+  dirty_ = true;
+  const int64_t index = evaluation.frame;
+  frames_[index] = std::move(evaluation);
+}
+
 void Evaluator::reset() {
   frames_.clear();
   timing_.reset();

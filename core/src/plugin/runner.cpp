@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 
 #include "lidarbench/class_table.h"
@@ -40,6 +42,7 @@ Result runAlgorithm(Algorithm& algorithm, const PluginInfo& info, const Frame& f
                     const ParameterValues& params, RunContext& ctx) {
   ctx.clearTimings();
   Result r;
+  const auto start = std::chrono::steady_clock::now();
   try {
     r = algorithm.run(frame, params, ctx);
   } catch (const Cancelled&) {
@@ -51,7 +54,14 @@ Result runAlgorithm(Algorithm& algorithm, const PluginInfo& info, const Frame& f
                     .arg(QString::fromUtf8(e.what()))
                     .toStdString());
   }
+  const int64_t wallNs =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count();
   r.timing = ctx.timings();
+  // The whole call is the total: what the named stages do not cover (setup, copies, the result's
+  // allocation) is its own row, so the stage rows add up to the call's wall time.
+  int64_t staged = 0;
+  for (const StageTiming& t : r.timing) staged += t.ns;
+  r.timing.push_back({kOtherStageId, std::max<int64_t>(0, wallNs - staged)});
   if (r.pointClass && r.pointClass->size() != frame.size()) {
     throw Error(QCoreApplication::translate(
                     "lb::Runner", "algorithm '%1' returned %2 point classes for a frame of %3 points")
@@ -87,14 +97,15 @@ ClassTable predictionClasses(const FrameSource& source) {
   return ClassTable::builtin();
 }
 
-void runAndWritePredictions(const AlgorithmSetup& setup, const Frame& frame, RunContext& ctx,
-                            TimingStats& stats, DatasetWriter& writer) {
+Result runAndWritePredictions(const AlgorithmSetup& setup, const Frame& frame, RunContext& ctx,
+                              TimingStats& stats, DatasetWriter& writer) {
   Result r = runAlgorithm(*setup.algorithm, setup.info, frame, setup.parameters, ctx);
   stats.add(r);
   FrameLabels labels;
   if (r.pointClass) labels.points = r.packedLabels(frame.size());
   labels.objects = r.objects;
   writer.writeLabels(frame.index, frame, labels);
+  return r;
 }
 
 }  // namespace lb

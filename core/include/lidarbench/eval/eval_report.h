@@ -34,9 +34,11 @@ std::string evalMarkdown(const EvalReportInput& in);
 std::string pointMetricsTable(const PointMetrics& metrics, const ClassTable& classes);
 std::string objectMetricsTable(const ObjectMetrics& metrics, const ClassTable& classes);
 
-// {algorithm, parameters, frames, repeat, points_per_frame, timing}
+// {algorithm, parameters, frames, repeat, points_per_frame, timing[, cpu: {min_ms, max_ms, mean_ms,
+// std_ms}]}: cpu is the processor time per call (all threads of the process), when given.
 std::string benchJson(const PluginInfo& plugin, const ParameterValues& parameters, int64_t frames,
-                      int64_t repeat, double pointsPerFrame, const TimingStats& timing);
+                      int64_t repeat, double pointsPerFrame, const TimingStats& timing,
+                      const RunningStats* cpuMs = nullptr);
 
 // `run`'s summary.json: {algorithm, version, parameters, frames, timing, point_counts} (DESIGN section 13).
 std::string runSummaryJson(const PluginInfo& plugin, const ParameterValues& parameters, int64_t frames,

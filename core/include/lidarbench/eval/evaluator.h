@@ -52,6 +52,10 @@ class Evaluator {
   // earlier one in the accumulated metrics (the GUI re-runs the frame on screen when a parameter moves);
   // the timing statistics keep every run.
   const FrameEvaluation& add(const Frame& frame, const Result& result, const FrameLabels& truth);
+  // Puts back a frame evaluated elsewhere (a part of a sharded eval) without touching the timing
+  // statistics, which the caller merges into timingStats() exactly.
+  void restore(FrameEvaluation evaluation);
+  TimingStats& timingStats() { return timing_; }
   void reset();
 
   const PluginInfo& plugin() const { return plugin_; }

@@ -52,6 +52,8 @@ class ObjectMetrics {
   // Adds one frame's match (the same vectors that were given to matchObjects).
   void add(const ObjectMatch& match, const std::vector<Object>& truth, const std::vector<Object>& detections);
   void merge(const ObjectMetrics& other);
+  // Adds stored counts of one class (restoring a frame's metrics written by eval --shard).
+  void addCounts(uint16_t classId, const ObjectCounts& counts) { classes_[classId] += counts; }
   void reset() { classes_.clear(); }
   // Classes with at least one object, by id.
   const std::map<uint16_t, ObjectCounts>& perClass() const { return classes_; }

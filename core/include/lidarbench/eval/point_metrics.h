@@ -29,6 +29,8 @@ class PointMetrics {
   void add(std::span<const uint16_t> predicted, std::span<const uint32_t> truth,
            std::span<const uint8_t> inRoi = {});
   void merge(const PointMetrics& other);
+  // Adds stored counts of one class (restoring a frame's metrics written by eval --shard).
+  void addCounts(uint16_t classId, const ClassCounts& counts) { classes_[classId] += counts; }
   void reset() { classes_.clear(); }
 
   // Classes with at least one TP, FP or FN, by id (class 0 never appears).

@@ -51,9 +51,11 @@ struct Result {
   std::vector<ImageOverlay> images;
   std::map<std::string, double> scalars;
   std::vector<StageOutput> stages;
-  std::vector<StageTiming> timing;  // filled from the RunContext by the caller
+  // Filled from the RunContext by runAlgorithm: the named stages, then "other" (the rest of the call).
+  std::vector<StageTiming> timing;
   std::string message;              // e.g. why the result is empty ("no ground plane found")
 
+  // Sum of `timing`: after runAlgorithm, the wall time of the whole call.
   int64_t totalNs() const;
   // Packs pointClass (and object instance ids where points carry them) as .label values.
   std::vector<uint32_t> packedLabels(size_t pointCount) const;

@@ -21,7 +21,9 @@ struct AlgorithmSetup {
 AlgorithmSetup prepareAlgorithm(const PluginRegistry& registry, const std::string& id,
                                 const std::string& presetPath, const std::vector<std::string>& assignments);
 
-// Runs the algorithm: fills result.timing from the context, checks pointClass has one entry per point
+// Runs the algorithm: fills result.timing from the context plus a last row kOtherStageId ("other") for the
+// rest of the call's wall time, so totalNs() is the whole call (never less than the sum of the named
+// stages); checks pointClass has one entry per point
 // and turns a plugin exception (other than Cancelled) into lb::Error naming the plugin and frame.
 Result runAlgorithm(Algorithm& algorithm, const PluginInfo& info, const Frame& frame,
                     const ParameterValues& params, RunContext& ctx);
@@ -31,9 +33,10 @@ Result runAlgorithm(Algorithm& algorithm, const PluginInfo& info, const Frame& f
 void refuseSourceDatasetAsOutput(const std::string& outDir);
 // the class table predictions are written with: the source dataset's own, else the built-in one;
 class ClassTable predictionClasses(const class FrameSource& source);
-// one frame: runs the algorithm, adds its timings to `stats` and writes its predictions as labels.
-void runAndWritePredictions(const AlgorithmSetup& setup, const Frame& frame, RunContext& ctx,
-                            class TimingStats& stats, class DatasetWriter& writer);
+// one frame: runs the algorithm, adds its timings to `stats`, writes its predictions as labels and
+// returns the result.
+Result runAndWritePredictions(const AlgorithmSetup& setup, const Frame& frame, RunContext& ctx,
+                              class TimingStats& stats, class DatasetWriter& writer);
 
 // {key: value, …} in schema order, for summary.json / eval --json.
 void writeParametersJson(class JsonWriter& w, const PluginInfo& info, const ParameterValues& values);
