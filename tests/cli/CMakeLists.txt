@@ -24,3 +24,6 @@ if(TARGET lidarbench)
 else()
   target_compile_definitions(test_cli_desktop PRIVATE LB_NO_GUI)
 endif()
+# --shard I/N parts of eval and run and their merge (label cli).
+lb_add_qt_test(NAME test_cli_shard SOURCES test_shard_cli.cpp LABELS cli TIMEOUT 300)
+add_dependencies(test_cli_shard lidarbench-cli lbplugin_idler_density lbplugin_ground_z_threshold)

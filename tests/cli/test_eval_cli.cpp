@@ -5,6 +5,7 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 
 #include "lidarbench/dataset.h"
 #include "test_support.h"
@@ -72,6 +73,21 @@ void writeDataset(const std::string& root, const std::string& kind) {
     w.writeSensor(sensor);
   }
   w.commit();
+}
+
+// The total is the whole call: at least the sum of the named stages, and "other" (the last row) is the
+// difference (means over the same frames add up; checked with a rounding margin, never a speed bound).
+void checkTotalIsWholeCall(const QJsonObject& timing) {
+  const QJsonArray stages = timing["stages"].toArray();
+  QVERIFY(!stages.isEmpty());
+  QCOMPARE(stages.last().toObject()["id"].toString(), QStringLiteral("other"));
+  double named = 0;
+  for (qsizetype i = 0; i + 1 < stages.size(); ++i) named += stages[i].toObject()["mean_ms"].toDouble();
+  const double total = timing["total"].toObject()["mean_ms"].toDouble();
+  const double other = stages.last().toObject()["mean_ms"].toDouble();
+  QVERIFY2(total >= named - 1e-9, qPrintable(QStringLiteral("total %1 < stages %2").arg(total).arg(named)));
+  QVERIFY2(std::abs(other - (total - named)) <= 1e-9 + 1e-9 * total,
+           qPrintable(QStringLiteral("other %1 != total %2 - stages %3").arg(other).arg(total).arg(named)));
 }
 
 QJsonObject parseJson(const QString& text) {
@@ -144,9 +160,12 @@ class TestEvalCli : public QObject {
     QVERIFY(pts["ground"].toObject()["precision"].isNull());
     QVERIFY(pts["wall"].toObject()["precision"].isNull());
     const QJsonArray stages = rep["timing"].toObject()["stages"].toArray();
-    QCOMPARE(stages.size(), 2);
+    QCOMPARE(stages.size(), 3);
     QCOMPARE(stages[0].toObject()["id"].toString(), QStringLiteral("group"));
     QCOMPARE(stages[1].toObject()["id"].toString(), QStringLiteral("fit"));
+    QCOMPARE(stages[2].toObject()["id"].toString(), QStringLiteral("other"));
+    QCOMPARE(stages[2].toObject()["label"].toString(), QStringLiteral("Other (outside named stages)"));
+    checkTotalIsWholeCall(rep["timing"].toObject());
     const QJsonArray counts = rep["point_counts"].toArray();
     QCOMPARE(counts[0].toObject()["mean"].toDouble(), 192.0);  // grouped points: A, B, D
     QCOMPARE(counts[1].toObject()["mean"].toDouble(), 3.0);    // objects
@@ -155,12 +174,16 @@ class TestEvalCli : public QObject {
     QVERIFY(cf.open(QIODevice::ReadOnly));
     const QStringList lines = QString::fromUtf8(cf.readAll()).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 4);
-    QCOMPARE(lines[0], QStringLiteral("frame,time_ms,group_ms,fit_ms,tp,fp,fn"));
+    QCOMPARE(lines[0], QStringLiteral("frame,time_ms,group_ms,fit_ms,other_ms,tp,fp,fn"));
     for (int i = 1; i <= 3; ++i) {
       const QStringList cells = lines[i].split(',');
-      QCOMPARE(cells.size(), 7);
+      QCOMPARE(cells.size(), 8);
       QCOMPARE(cells[0], QString::number(i - 1));
       QVERIFY(cells[1].toDouble() >= 0);
+      // Per frame: the whole call = named stages + other, so it is at least the named stages.
+      const double named = cells[2].toDouble() + cells[3].toDouble();
+      QVERIFY2(cells[1].toDouble() >= named - 1e-9, qPrintable(lines[i]));
+      QVERIFY2(std::abs(cells[1].toDouble() - named - cells[4].toDouble()) < 1e-6, qPrintable(lines[i]));
       QVERIFY(lines[i].endsWith(QLatin1String(",2,1,1")));  // object level: the plugin detects objects
     }
 
@@ -245,7 +268,7 @@ class TestEvalCli : public QObject {
     QCOMPARE(r.exitCode, 0);
     const QStringList lines = r.out.split('\n', Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 4);
-    QCOMPARE(lines[0], QStringLiteral("frame,time_ms,threshold_ms,tp,fp,fn"));
+    QCOMPARE(lines[0], QStringLiteral("frame,time_ms,threshold_ms,other_ms,tp,fp,fn"));
     // Main class ground (the plugin's category): 400 ground points found, the 256 cube points are all
     // below z_max = -0.44 and so wrongly ground.
     for (int i = 1; i <= 3; ++i)
@@ -304,17 +327,24 @@ class TestEvalCli : public QObject {
     const QJsonObject rep = parseJson(r.out);
     QStringList keys = rep.keys();
     keys.sort();
-    QStringList expected{"algorithm", "parameters", "frames", "repeat", "points_per_frame", "timing"};
+    QStringList expected{"algorithm", "parameters", "frames", "repeat", "points_per_frame", "timing", "cpu"};
     expected.sort();
     QCOMPARE(keys, expected);
     QCOMPARE(rep["frames"].toInt(), 3);
     QCOMPARE(rep["repeat"].toInt(), 3);
     QCOMPARE(rep["points_per_frame"].toDouble(), 656.0);
     const QJsonArray stages = rep["timing"].toObject()["stages"].toArray();
-    QCOMPARE(stages.size(), 2);
+    QCOMPARE(stages.size(), 3);
+    checkTotalIsWholeCall(rep["timing"].toObject());
+    // Processor time beside the wall time, same shape as the total.
+    const QJsonObject cpu = rep["cpu"].toObject();
+    for (const char* k : {"min_ms", "max_ms", "mean_ms", "std_ms"}) QVERIFY2(cpu[k].isDouble(), k);
+    QVERIFY(cpu["min_ms"].toDouble() >= 0 && cpu["min_ms"].toDouble() <= cpu["max_ms"].toDouble());
     r = cli({"bench", "test.intensity_objects", full_, "--frames", "2"});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.contains(QLatin1String("2 frames x 1 runs")), qPrintable(r.out));
+    QVERIFY2(r.out.contains(QLatin1String("processor time:")), qPrintable(r.out));
+    QVERIFY2(r.out.contains(QLatin1String("Other (outside named stages)")), qPrintable(r.out));
     QVERIFY(r.out.contains(QLatin1String("frames/s")));
   }
 };

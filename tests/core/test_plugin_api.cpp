@@ -43,9 +43,11 @@ class TestPluginApi : public QObject {
     QCOMPARE(d.getChoice("mode"), std::string("fast"));
     // plugins --json entry carries the normative schema keys
     const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(pluginInfoJson(info))).object();
-    for (const char* k : {"id", "name", "version", "category", "description", "stages", "parameters"}) QVERIFY2(o.contains(k), k);
+    for (const char* k : {"id", "name", "version", "category", "description", "stages", "parameters"})
+      QVERIFY2(o.contains(k), k);
     const QJsonObject p = o["parameters"].toArray()[0].toObject();
-    for (const char* k : {"key", "label", "type", "default", "min", "max", "step", "unit", "description", "group"})
+    for (const char* k :
+         {"key", "label", "type", "default", "min", "max", "step", "unit", "description", "group"})
       QVERIFY2(p.contains(k), k);
     QCOMPARE(o["parameters"].toArray()[3].toObject()["choices"].toArray().size(), 2);
   }
@@ -54,8 +56,10 @@ class TestPluginApi : public QObject {
     QVERIFY(errorOf([] { parsePluginMetadata("{", "m.json"); }).contains("m.json"));
     QVERIFY(errorOf([] { parsePluginMetadata(R"({"id":"x"})", "m.json"); }).contains("'name'"));
     QVERIFY(errorOf([] {
-              parsePluginMetadata(R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
-                 "parameters":[{"key":"a","label":"A","type":"double","default":5,"min":0,"max":1}]})", "m.json");
+              parsePluginMetadata(
+                  R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
+                 "parameters":[{"key":"a","label":"A","type":"double","default":5,"min":0,"max":1}]})",
+                  "m.json");
             }).contains("default is invalid"));
   }
 
@@ -65,9 +69,11 @@ class TestPluginApi : public QObject {
     QVERIFY2(e.contains("'dist'") && e.contains("[0, 2]"), qPrintable(e));
     QVERIFY(errorOf([&] { info.schema.applyAssignments({}, {"n=2.5"}); }).contains("not an integer"));
     QVERIFY(errorOf([&] { info.schema.applyAssignments({}, {"mode=slow"}); }).contains("fast, faithful"));
-    QVERIFY(errorOf([&] { info.schema.applyAssignments({}, {"nope=1"}); }).contains("unknown parameter 'nope'"));
+    QVERIFY(
+        errorOf([&] { info.schema.applyAssignments({}, {"nope=1"}); }).contains("unknown parameter 'nope'"));
     QVERIFY(errorOf([&] { info.schema.applyAssignments({}, {"dist"}); }).contains("key=value"));
-    const ParameterValues v = info.schema.applyAssignments(info.schema.defaults(), {"dist=1.25", "flag=true", "mode=faithful"});
+    const ParameterValues v =
+        info.schema.applyAssignments(info.schema.defaults(), {"dist=1.25", "flag=true", "mode=faithful"});
     QCOMPARE(v.getDouble("dist"), 1.25);
     QVERIFY(v.getBool("flag"));
     try {
@@ -80,17 +86,23 @@ class TestPluginApi : public QObject {
 
   void presetRoundTripAndErrors() {
     const PluginInfo info = parsePluginMetadata(kMetadata, "demo.json");
-    Preset p{"demo.algo", "2.1.0", info.schema.applyAssignments(info.schema.defaults(), {"n=7", "mode=faithful"})};
+    Preset p{"demo.algo", "2.1.0",
+             info.schema.applyAssignments(info.schema.defaults(), {"n=7", "mode=faithful"})};
     QTemporaryDir dir;
     const std::string path = dir.filePath("p.yaml").toStdString();
     savePreset(path, p, info);
     const Preset back = loadPreset(path, info);
     QCOMPARE(back.parameters.getInt("n"), int64_t(7));
     QCOMPARE(back.parameters.getChoice("mode"), std::string("faithful"));
-    QVERIFY(errorOf([&] { parsePreset("plugin: other\nparameters: {}\n", info, "p.yaml"); }).contains("not 'demo.algo'"));
-    const QString range = errorOf([&] { parsePreset("plugin: demo.algo\nparameters:\n  dist: 9\n", info, "p.yaml"); });
+    QVERIFY(errorOf([&] {
+              parsePreset("plugin: other\nparameters: {}\n", info, "p.yaml");
+            }).contains("not 'demo.algo'"));
+    const QString range =
+        errorOf([&] { parsePreset("plugin: demo.algo\nparameters:\n  dist: 9\n", info, "p.yaml"); });
     QVERIFY2(range.startsWith("p.yaml:3") && range.contains("dist"), qPrintable(range));
-    QVERIFY(errorOf([&] { parsePreset("plugin: demo.algo\nextra: 1\n", info, "p.yaml"); }).contains("unknown key 'extra'"));
+    QVERIFY(errorOf([&] {
+              parsePreset("plugin: demo.algo\nextra: 1\n", info, "p.yaml");
+            }).contains("unknown key 'extra'"));
   }
 
   void registryLoadsGoodAndRefusesBadPlugins() {
@@ -128,9 +140,13 @@ class TestPluginApi : public QObject {
     RunContext ctx;
     const Result r = runAlgorithm(*s.algorithm, s.info, f, s.parameters, ctx);
     QCOMPARE(r.pointClass->size(), f.size());
-    QCOMPARE(r.timing.size(), size_t(1));
+    // The declared stage, then the rest of the call's wall time: the total is the whole call.
+    QCOMPARE(r.timing.size(), size_t(2));
     QCOMPARE(r.timing[0].id, std::string("echo"));
     QVERIFY(r.timing[0].ns >= 0);
+    QCOMPARE(r.timing[1].id, std::string(kOtherStageId));
+    QVERIFY(r.timing[1].ns >= 0);
+    QCOMPARE(r.totalNs(), r.timing[0].ns + r.timing[1].ns);
   }
 
   void stageScopesAccumulateAndCancel() {

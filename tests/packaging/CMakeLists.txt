@@ -6,3 +6,6 @@ foreach(name metadata install deb headless_default)
   set_tests_properties(test_packaging_${name} PROPERTIES LABELS packaging ENVIRONMENT "${env}" TIMEOUT 600)
   set_tests_properties(test_packaging_${name} PROPERTIES ENVIRONMENT_MODIFICATION "DISPLAY=unset:;WAYLAND_DISPLAY=unset:")
 endforeach()
+# Sharded eval/run on a real single-node Slurm (slurm-wlm, munge): array + dependent merge, under 60 s.
+add_test(NAME test_packaging_slurm COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_slurm.sh")
+set_tests_properties(test_packaging_slurm PROPERTIES LABELS packaging ENVIRONMENT "${env}" TIMEOUT 180)

@@ -192,10 +192,10 @@ class TestPluginsIdler : public QObject {
       QVERIFY(o.min[0] <= o.centroid[0] && o.centroid[0] <= o.max[0]);
       QVERIFY(std::hypot(o.centroid[0], o.centroid[1]) < 5.0);
     }
-    // Timings of the five stages, in order.
-    QCOMPARE(r.timing.size(), size_t(5));
-    const char* ids[] = {"ca", "ds", "sct", "scs", "pe"};
-    for (int k = 0; k < 5; ++k) QCOMPARE(r.timing[static_cast<size_t>(k)].id, std::string(ids[k]));
+    // Timings of the five stages, in order, then the rest of the call ("other").
+    QCOMPARE(r.timing.size(), size_t(6));
+    const char* ids[] = {"ca", "ds", "sct", "scs", "pe", "other"};
+    for (int k = 0; k < 6; ++k) QCOMPARE(r.timing[static_cast<size_t>(k)].id, std::string(ids[k]));
     // Point subsets shrink stage by stage and nest.
     const char* subsets[] = {"ca.crop", "ca", "ds", "sct", "scs"};
     std::vector<const StageOutput*> outs;

@@ -97,8 +97,11 @@ class TestPluginsSynthetic : public QObject {
       QVERIFY2(r.message.empty(), (s + ": " + r.message).c_str());
       std::set<std::string> declared;
       for (const StageInfo& st : p.info().stages) declared.insert(st.id);
-      QCOMPARE(r.timing.size(), declared.size());
-      for (const StageTiming& t : r.timing) QVERIFY2(declared.count(t.id), (s + ": " + t.id).c_str());
+      // Every declared stage timed, plus the rest of the call's wall time as the last row.
+      QCOMPARE(r.timing.size(), declared.size() + 1);
+      QCOMPARE(r.timing.back().id, std::string(kOtherStageId));
+      for (size_t k = 0; k + 1 < r.timing.size(); ++k)
+        QVERIFY2(declared.count(r.timing[k].id), (s + ": " + r.timing[k].id).c_str());
       for (const StageOutput& o : r.stages) QVERIFY2(declared.count(o.id), (s + ": " + o.id).c_str());
       QVERIFY(r.pointClass.has_value());
       QCOMPARE(r.pointClass->size(), f.size());

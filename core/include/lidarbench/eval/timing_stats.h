@@ -12,11 +12,6 @@ namespace lb {
 
 class JsonWriter;
 
-// The id and English label of the row for the time a call spends outside the plugin's named stages (the
-// whole call's wall time minus the sum of its stages); runAlgorithm adds it to every result.
-inline constexpr const char* kOtherStageId = "other";
-inline constexpr const char* kOtherStageLabel = "Other (outside named stages)";
-
 class RunningStats {
  public:
   // The complete state (Welford's running mean and sum of squared deviations), so statistics computed on

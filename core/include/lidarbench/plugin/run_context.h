@@ -11,6 +11,12 @@
 
 namespace lb {
 
+// The id and English label of the row for the time a call spends outside the plugin's named stages (the
+// whole call's wall time minus the sum of its stages); runAlgorithm adds it to every result, so a plugin must
+// not name a stage "other".
+inline constexpr const char* kOtherStageId = "other";
+inline constexpr const char* kOtherStageLabel = "Other (outside named stages)";
+
 struct StageTiming {
   std::string id;
   int64_t ns = 0;
