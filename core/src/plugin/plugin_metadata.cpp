@@ -114,7 +114,18 @@ PluginInfo parseObject(const QJsonObject& o, const std::string& origin) {
   info.api = api.toInt();
   for (const QJsonValue& st : o.value(QLatin1String("stages")).toArray()) {
     const QJsonObject so = st.toObject();
-    info.stages.push_back({requireString(so, "id", w), requireString(so, "label", w)});
+    StageInfo stage{requireString(so, "id", w), requireString(so, "label", w)};
+    const QJsonValue reads = so.value(QLatin1String("reads"));
+    if (!reads.isUndefined()) {
+      if (!reads.isArray())
+        throw Error(QCoreApplication::translate("lb::PluginMetadata",
+                                                "%1: stage '%2': 'reads' must be an array of parameter keys")
+                        .arg(w, q(stage.id))
+                        .toStdString());
+      stage.declaresReads = true;
+      for (const QJsonValue& k : reads.toArray()) stage.reads.push_back(k.toString().toStdString());
+    }
+    info.stages.push_back(std::move(stage));
   }
   std::vector<ParameterSpec> specs;
   for (const QJsonValue& p : o.value(QLatin1String("parameters")).toArray()) {
@@ -126,6 +137,13 @@ PluginInfo parseObject(const QJsonObject& o, const std::string& origin) {
                         .toStdString());
   }
   info.schema = ParameterSchema(std::move(specs));
+  for (const StageInfo& stage : info.stages)
+    for (const std::string& key : stage.reads)
+      if (!info.schema.find(key))
+        throw Error(QCoreApplication::translate("lb::PluginMetadata",
+                                                "%1: stage '%2' reads '%3', which is not a parameter")
+                        .arg(w, q(stage.id), q(key))
+                        .toStdString());
   return info;
 }
 

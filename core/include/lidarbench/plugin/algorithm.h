@@ -20,6 +20,10 @@ inline constexpr int kPluginApi = 1;
 struct StageInfo {
   std::string id;     // stable, used in files and JSON
   std::string label;  // English; QCoreApplication::translate("lb::Stage", label) for the screen
+  // Parameter keys the stage reads (metadata "reads"), for reuse of its output in a sweep (StageCache);
+  // declaresReads false when the metadata does not say.
+  std::vector<std::string> reads = {};
+  bool declaresReads = false;
 };
 
 struct PluginInfo {

@@ -11,6 +11,8 @@
 
 namespace lb {
 
+class StageCache;
+
 struct StageTiming {
   std::string id;
   int64_t ns = 0;
@@ -48,10 +50,21 @@ class RunContext {
   const std::optional<SensorSetup>& sensor() const { return sensor_; }
   void setSensor(std::optional<SensorSetup> s) { sensor_ = std::move(s); }
 
+  // A sweep's cache of stage outputs (null outside a sweep) and the frame's slot in it: the same slot
+  // means the same frame, so a stage whose keys did not change may reuse its output.
+  StageCache* stageCache() const { return stageCache_; }
+  int64_t frameSlot() const { return frameSlot_; }
+  void setStageCache(StageCache* cache, int64_t frameSlot) {
+    stageCache_ = cache;
+    frameSlot_ = frameSlot;
+  }
+
  private:
   const std::atomic<bool>* cancel_ = nullptr;
   std::optional<SensorSetup> sensor_;
   std::vector<StageTiming> timings_;
+  StageCache* stageCache_ = nullptr;
+  int64_t frameSlot_ = -1;
 };
 
 }  // namespace lb
