@@ -6,9 +6,9 @@
 #include "cli_util.h"
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
+#include "lidarbench/eval/eval_input.h"
 #include "lidarbench/eval/eval_report.h"
 #include "lidarbench/eval/evaluator.h"
-#include "lidarbench/eval/sensor_models.h"
 #include "lidarbench/util/text.h"
 #include "report_table.h"
 
@@ -19,22 +19,6 @@ namespace {
 
 QString q(const std::string& s) {
   return QString::fromStdString(s);
-}
-
-// The sensor for the channels>=N region and the plugins: --sensor/--pose override what the source says.
-std::optional<SensorSetup> resolveSensor(const QCommandLineParser& parser, const FrameSource& source) {
-  std::optional<SensorSetup> sensor = source.sensor();
-  const bool hasPose = parser.isSet(QStringLiteral("pose"));
-  const Pose pose = hasPose ? parsePose(toStd(parser.value(QStringLiteral("pose"))), "--pose")
-                            : (sensor ? sensor->pose : Pose{});
-  if (parser.isSet(QStringLiteral("sensor")))
-    return sensorByName(toStd(parser.value(QStringLiteral("sensor"))), pose);
-  if (hasPose) {
-    if (!sensor) sensor = SensorSetup{};
-    sensor->pose = pose;
-  }
-  if (sensor) sensor = withElevations(*sensor);
-  return sensor;
 }
 
 }  // namespace
@@ -92,31 +76,21 @@ int runEval(const QStringList& args) {
 
   AlgorithmSetup setup = algorithmFrom(parser, toStd(pos[0]));
   auto source = openSource(toStd(pos[1]), sourceOptions(parser));
-  ClassTable classes = ClassTable::builtin();
-  if (auto* ds = dynamic_cast<DatasetSource*>(source.get())) classes = ds->classes();
-  if (!labelsDir.empty() && fs::exists(fs::path(labelsDir) / "classes.yaml"))
-    classes = ClassTable::load(labelsDir + "/classes.yaml");
+  const ClassTable classes = evalClasses(*source, labelsDir);
 
-  const std::optional<SensorSetup> sensor = resolveSensor(parser, *source);
+  std::optional<std::string> sensorName;
+  std::optional<Pose> pose;
+  if (parser.isSet(QStringLiteral("sensor"))) sensorName = toStd(parser.value(QStringLiteral("sensor")));
+  if (parser.isSet(QStringLiteral("pose")))
+    pose = parsePose(toStd(parser.value(QStringLiteral("pose"))), "--pose");
+  const std::optional<SensorSetup> sensor = resolveEvalSensor(*source, sensorName, pose);
   options.roi = RegionOfInterest(specs, sensor, segment);
   Evaluator evaluator(setup.info, options);
   RunContext ctx;
   ctx.setSensor(sensor);
   forEachFrame(*source, loopOptions(parser, "eval"), [&](Frame& frame) {
-    std::optional<FrameLabels> truth =
-        labelsDir.empty() ? source->truth(frame) : loadDatasetLabels(labelsDir, frame.index, frame, classes);
-    if (!truth) {
-      if (!labelsDir.empty() || dynamic_cast<DatasetSource*>(source.get()))
-        throw Error(toStd(tr("%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)")
-                              .arg(q(labelsDir.empty() ? source->name() : labelsDir))
-                              .arg(frame.index)
-                              .arg(q(frameStem(frame.index)))));
-      throw Error(toStd(tr("%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)")
-                            .arg(q(source->name()))
-                            .arg(frame.index)));
-    }
-    Result r = runAlgorithm(*setup.algorithm, setup.info, frame, setup.parameters, ctx);
-    evaluator.add(frame, r, *truth);
+    const FrameLabels truth = evalTruth(*source, frame, labelsDir, classes);
+    runAndEvaluate(*setup.algorithm, setup.info, setup.parameters, frame, truth, ctx, evaluator);
   });
 
   const EvalReportInput report{evaluator, setup.parameters, classes, toStd(pos[1])};

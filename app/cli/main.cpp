@@ -18,6 +18,7 @@ int runSimulate(const QStringList& args);
 int runConvert(const QStringList& args);
 int runRecord(const QStringList& args);
 int runReplay(const QStringList& args);
+int runSweep(const QStringList& args);
 
 const std::vector<CommandSpec>& commands() {
   static const std::vector<CommandSpec> list = {
@@ -35,6 +36,15 @@ const std::vector<CommandSpec>& commands() {
        QT_TRANSLATE_NOOP("lb::cli::commands",
                          "Score an algorithm against labels: TP/FP/FN, precision, recall, timings."),
        runEval},
+      {"sweep",
+       "sweep ALGO SOURCE... --vary KEY=LIST|LO:HI:STEP ... [--search grid|random:N|refine] [--objective "
+       "SPEC] "
+       "[--max-ms MS] [--preset FILE] [--set k=v]... [--frames N] [--roi SPEC]... [--match-radius M] "
+       "[--validate SOURCE...|--split F] [--shard I/N] [--jobs J] --out DIR [--json]",
+       QT_TRANSLATE_NOOP(
+           "lb::cli::commands",
+           "Tune thresholds: score every combination of varied parameters like eval, pick the best."),
+       runSweep},
       {"bench", "bench ALGO SOURCE [--set k=v]... [--frames N] [--repeat R] [--json F]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Time an algorithm per stage over a source."), runBench},
       {"render",
@@ -123,8 +133,7 @@ int main(int argc, char** argv) {
   }
   std::cerr << "lidarbench-cli: "
             << lb::cli::toStd(
-                   QCoreApplication::translate("lb::cli", "unknown command '%1' (see --help)")
-                       .arg(args[0]))
+                   QCoreApplication::translate("lb::cli", "unknown command '%1' (see --help)").arg(args[0]))
             << "\n";
   return 2;
 }

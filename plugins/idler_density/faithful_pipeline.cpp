@@ -243,15 +243,26 @@ void clusterCandidates(const Params& params, FrontEnd& out) {
 
 }  // namespace
 
-void runFaithful(const Frame& frame, const Params& params, RunContext& ctx, FrontEnd& out) {
+CaStage runFaithfulCa(const Frame& frame, const Params& params, RunContext& ctx) {
+  FrontEnd fe;
   Cloud::Ptr aligned;
   {
     auto scope = ctx.stage("ca");
-    if (!cropAndAlign(frame, params, out, aligned)) return;
+    cropAndAlign(frame, params, fe, aligned);
   }
-  ctx.checkCancelled();
+  return CaStage{std::move(fe.ca), 0, std::move(fe.failure)};
+}
+
+void runFaithfulRest(const Params& params, RunContext& ctx, FrontEnd& out) {
   {
     auto scope = ctx.stage("ds");
+    // The aligned non-ground cloud of CA, rebuilt from its points (the same floats, in the same order).
+    auto aligned = pcl::make_shared<Cloud>();
+    aligned->resize(out.ca.above.size());
+    for (size_t k = 0; k < out.ca.above.size(); ++k)
+      (*aligned)[k] = pcl::PointXYZ(out.ca.above.x[k], out.ca.above.y[k], out.ca.above.z[k]);
+    aligned->width = static_cast<uint32_t>(aligned->size());
+    aligned->height = 1;
     densitySegmentation(params, out, aligned);
   }
   ctx.checkCancelled();

@@ -12,6 +12,7 @@
 #include "lidarbench/class_table.h"
 #include "lidarbench/error.h"
 #include "lidarbench/plugin/algorithm.h"
+#include "lidarbench/tune/stage_cache.h"
 #include "pipeline.h"
 #include "plugin_util.h"
 #include "support_classifier.h"
@@ -49,10 +50,7 @@ class IdlerDensity : public Algorithm {
 
     FrontEnd fe;
     try {
-      if (params.faithful)
-        runFaithful(frame, params, ctx, fe);
-      else
-        runFast(frame, params, ctx, fe);
+      runFrontEnd(frame, params, values, ctx, fe);
     } catch (const Cancelled&) {
       throw;
     } catch (const std::bad_alloc&) {
@@ -108,6 +106,33 @@ class IdlerDensity : public Algorithm {
   }
 
  private:
+  // CA (through the sweep's stage cache when there is one: CA reads none of the DS, SCt and SCs keys),
+  // then DS and SCt.
+  static void runFrontEnd(const Frame& frame, const Params& params, const ParameterValues& values,
+                          RunContext& ctx, FrontEnd& fe) {
+    const auto computeCa = [&] {
+      return params.faithful ? runFaithfulCa(frame, params, ctx) : runFastCa(frame, params, ctx);
+    };
+    if (StageCache* cache = ctx.stageCache()) {
+      const std::shared_ptr<const CaStage> ca =
+          cache->reuse<CaStage>(ctx, cache->keyOf({"ca"}, values), std::function<CaStage()>(computeCa));
+      fe.ca = ca->ca;
+      fe.ransacIterations = ca->ransacIterations;
+      fe.failure = ca->failure;
+    } else {
+      CaStage ca = computeCa();
+      fe.ca = std::move(ca.ca);
+      fe.ransacIterations = ca.ransacIterations;
+      fe.failure = std::move(ca.failure);
+    }
+    if (!fe.failure.empty()) return;
+    ctx.checkCancelled();
+    if (params.faithful)
+      runFaithfulRest(params, ctx, fe);
+    else
+      runFastRest(params, ctx, fe);
+  }
+
   static void fillResult(const Frame& frame, const FrontEnd& fe, const std::vector<SupportCheck>& checks,
                          Result& r) {
     std::vector<uint16_t> cls(frame.size(), kUnlabeled);

@@ -20,11 +20,22 @@ struct FrontEnd {
   std::string failure;
 };
 
+// The output of CA, which a sweep may reuse between combinations that leave CA's keys unchanged.
+struct CaStage {
+  CaOutput ca;
+  int ransacIterations = 0;
+  std::string failure;  // no ground: the later stages do not run
+};
+
 // Histogram extent for a crop radius and the sensor height above the ground.
 double histogramExtent(const Params& params, double sensorHeight);
 
-void runFast(const Frame& frame, const Params& params, RunContext& ctx, FrontEnd& out);
+// CA of each variant, timed as "ca" on the RunContext.
+CaStage runFastCa(const Frame& frame, const Params& params, RunContext& ctx);
 // PCL as the paper used it (faithful_pipeline.cpp, the plugin's only PCL translation unit).
-void runFaithful(const Frame& frame, const Params& params, RunContext& ctx, FrontEnd& out);
+CaStage runFaithfulCa(const Frame& frame, const Params& params, RunContext& ctx);
+// DS and SCt on out.ca, timed as "ds" and "sct".
+void runFastRest(const Params& params, RunContext& ctx, FrontEnd& out);
+void runFaithfulRest(const Params& params, RunContext& ctx, FrontEnd& out);
 
 }  // namespace lb::idler

@@ -24,3 +24,6 @@ if(TARGET lidarbench)
 else()
   target_compile_definitions(test_cli_desktop PRIVATE LB_NO_GUI)
 endif()
+# sweep (threshold tuning): rows equal eval, bad --vary specs, kill -9 + resume, shards + merge, stage reuse.
+lb_add_qt_test(NAME test_cli_sweep SOURCES test_cli_sweep.cpp LABELS cli eval TIMEOUT 900)
+add_dependencies(test_cli_sweep lidarbench-cli lbplugin_idler_density)

@@ -158,6 +158,8 @@ class SweepRunner {
   int64_t plannedCombinations() const;
   // The spec as canonical text (without --jobs): a resumed or merged sweep must have the same.
   std::string fingerprint() const;
+  // The training frames (loaded by loadFrames/setFrames or run); throws lb::Error before.
+  const SweepFrames& frames() const;
 
   // Loads the frames (train and validation) from the spec's sources. Optional: run() loads them itself.
   void setFrames(SweepFrames train, std::optional<SweepFrames> validation = std::nullopt);
@@ -180,5 +182,25 @@ void writeSweepOutput(const SweepRunner& runner, const SweepOutcome& outcome, co
 
 // The default work area of an output directory (a hidden sibling), where a sweep records finished rows.
 std::string sweepWorkDir(const std::string& outDir);
+
+}  // namespace lb::tune
+
+namespace lb::tune {
+
+// Plots of a sweep's output (plots/): core draws none itself; an executable that links the offscreen
+// renderer registers one (lidarbench-cli does). Without one, writeSweepOutput skips plots.
+struct SweepPlotInput {
+  const SweepSpec& spec;
+  const SweepOutcome& outcome;
+  const ClassTable& classes;
+};
+// Writes PNG files into plotsDir (which exists); returns their file names.
+using SweepPlotter =
+    std::function<std::vector<std::string>(const SweepPlotInput&, const std::string& plotsDir)>;
+void setSweepPlotter(SweepPlotter plotter);
+bool hasSweepPlotter();
+
+// The objective of a set of scores.
+std::optional<double> objectiveValue(const Objective& objective, const Scores& scores);
 
 }  // namespace lb::tune
