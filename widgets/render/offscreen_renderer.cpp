@@ -95,8 +95,11 @@ int OffscreenRenderer::height() const {
 }
 
 Image OffscreenRenderer::render(Scene& scene) {
+  return render(scene.renderer());
+}
+
+Image OffscreenRenderer::render(vtkRenderer* r) {
   d_->makeCurrent();
-  vtkRenderer* r = scene.renderer();
   if (d_->attached != r) {
     if (d_->attached) d_->window->RemoveRenderer(d_->attached);
     d_->window->AddRenderer(r);

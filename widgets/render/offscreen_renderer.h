@@ -7,6 +7,8 @@
 
 #include "render/image.h"
 
+class vtkRenderer;
+
 namespace lb::render {
 
 class Scene;
@@ -20,6 +22,8 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   Image render(Scene& scene);
+  // Any renderer, e.g. a chart's (render::Chart, render::SweepChart).
+  Image render(vtkRenderer* renderer);
   int width() const;
   int height() const;
 

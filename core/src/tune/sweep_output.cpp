@@ -328,7 +328,7 @@ void writeOutputDir(const OutputInput& in, const SweepOutcome& outcome, const st
   }
   if (plotter && !outcome.rows.empty()) {
     makeDirectories(dir + "/plots");
-    plotter(SweepPlotInput{in.spec, outcome, in.classes}, dir + "/plots");
+    plotter(SweepPlotInput{in.spec, outcome, in.classes, in.objective}, dir + "/plots");
   }
   tx.commit();
 }

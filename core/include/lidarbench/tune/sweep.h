@@ -193,6 +193,7 @@ struct SweepPlotInput {
   const SweepSpec& spec;
   const SweepOutcome& outcome;
   const ClassTable& classes;
+  const Objective& objective;
 };
 // Writes PNG files into plotsDir (which exists); returns their file names.
 using SweepPlotter =
