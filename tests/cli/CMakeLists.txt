@@ -27,3 +27,6 @@ endif()
 # --shard I/N parts of eval and run and their merge (label cli).
 lb_add_qt_test(NAME test_cli_shard SOURCES test_shard_cli.cpp LABELS cli TIMEOUT 300)
 add_dependencies(test_cli_shard lidarbench-cli lbplugin_idler_density lbplugin_ground_z_threshold)
+# sweep (threshold tuning): rows equal eval, bad --vary specs, kill -9 + resume, shards + merge, stage reuse.
+lb_add_qt_test(NAME test_cli_sweep SOURCES test_cli_sweep.cpp LABELS cli eval TIMEOUT 900)
+add_dependencies(test_cli_sweep lidarbench-cli lbplugin_idler_density)
