@@ -5,6 +5,7 @@
 
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
+#include "lidarbench/io/bag.h"
 #include "lidarbench/io/formats.h"
 #include "lidarbench/util/text.h"
 #include "model/source_backends.h"
@@ -24,16 +25,20 @@ std::unique_ptr<FrameSource> openSource(const std::string& spec, const SourceOpt
   }
   if (startsWith(spec, "sim:")) return detail::openSimSource(spec, options);
   if (startsWith(spec, "udp://")) return detail::openUdpSource(spec, options);
+  if (startsWith(spec, "bag:")) return detail::openBagSource(spec, options);
   std::error_code ec;
   if (!std::filesystem::exists(spec, ec)) {
     throw Error(QCoreApplication::translate("lb::Source", "%1: no such file or directory")
-                    .arg(QString::fromStdString(spec)).toStdString());
+                    .arg(QString::fromStdString(spec))
+                    .toStdString());
   }
+  if (isBagSource(spec)) return detail::openBagSource(spec, options);  // bag folder, .db3 or .mcap
   if (std::filesystem::is_directory(spec, ec)) {
     if (!isDatasetRoot(spec)) {
-      throw Error(QCoreApplication::translate("lb::Source",
-                                              "%1: a directory SOURCE must be a dataset root (frames/ or classes.yaml)")
-                      .arg(QString::fromStdString(spec)).toStdString());
+      throw Error(QCoreApplication::translate(
+                      "lb::Source", "%1: a directory SOURCE must be a dataset root (frames/ or classes.yaml)")
+                      .arg(QString::fromStdString(spec))
+                      .toStdString());
     }
     return std::make_unique<DatasetSource>(spec, options);
   }

@@ -12,6 +12,8 @@ list(APPEND LB_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/udp_socket.cpp
   ${CMAKE_CURRENT_LIST_DIR}/live_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/record_replay.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vls128.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vls128_calibration.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sources.cpp)
 # The decode loop is written to be vectorised; -O3 lets GCC do it (its -O2 cost model rarely does).
 set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/frame_assembler.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-trapping-math")
