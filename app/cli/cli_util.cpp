@@ -74,7 +74,8 @@ void addDecoderOptions(QCommandLineParser& parser) {
        QStringLiteral("MODE")});
   parser.addOption(
       {QStringLiteral("model"),
-       QCoreApplication::translate("lb::cli", "Velodyne model: vlp16, vlp16_hires, hdl32e or vlp32c."),
+       QCoreApplication::translate(
+           "lb::cli", "Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only)."),
        QStringLiteral("MODEL")});
   parser.addOption({QStringLiteral("cut-angle"),
                     QCoreApplication::translate("lb::cli", "Azimuth where rotations are split (degrees)."),
@@ -130,10 +131,12 @@ SourceOptions sourceOptions(const QCommandLineParser& parser) {
   }
   if (has("model")) {
     o.model = toStd(parser.value(QStringLiteral("model")));
-    if (o.model != "vlp16" && o.model != "vlp16_hires" && o.model != "hdl32e" && o.model != "vlp32c")
-      throw UsageError(toStd(
-          QCoreApplication::translate("lb::cli", "--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c")
-              .arg(parser.value(QStringLiteral("model")))));
+    if (o.model != "vlp16" && o.model != "vlp16_hires" && o.model != "hdl32e" && o.model != "vlp32c" &&
+        o.model != "vls128")
+      throw UsageError(
+          toStd(QCoreApplication::translate(
+                    "lb::cli", "--model: '%1' must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128")
+                    .arg(parser.value(QStringLiteral("model")))));
   }
   if (has("cut-angle")) {
     o.cutAngleDeg = doubleOption(parser, QStringLiteral("cut-angle"), 0.0);

@@ -18,6 +18,7 @@ int runSimulate(const QStringList& args);
 int runConvert(const QStringList& args);
 int runRecord(const QStringList& args);
 int runReplay(const QStringList& args);
+int runInfo(const QStringList& args);
 
 const std::vector<CommandSpec>& commands() {
   static const std::vector<CommandSpec> list = {
@@ -49,9 +50,15 @@ const std::vector<CommandSpec>& commands() {
        runSimulate},
       {"convert",
        "convert IN OUT [--format pcd|ply|las|bin|csv] [--return strongest|last|dual] "
-       "[--model vlp16|vlp16_hires|hdl32e|vlp32c] [--cut-angle DEG] [--min-range M] [--max-range M]",
+       "[--model vlp16|vlp16_hires|hdl32e|vlp32c|vls128] [--cut-angle DEG] [--min-range M] [--max-range M]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Convert a file, capture or dataset to another format."),
        runConvert},
+      {"info", "info SOURCE",
+       QT_TRANSLATE_NOOP(
+           "lb::cli::commands",
+           "Describe a source: a bag's topics, types, message counts and time span; frames, rate "
+           "and counters of any other."),
+       runInfo},
       {"record", "record udp://ADDR:PORT --out FILE.pcap --seconds S [--position-port 8308]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Record live Velodyne packets to a pcap file."), runRecord},
       {"replay", "replay FILE.pcap --to udp://ADDR:PORT [--rate R] [--loop]",
@@ -77,6 +84,7 @@ void printHelp() {
             << toStd(QCoreApplication::translate(
                    "lb::cli",
                    "SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), a dataset root, "
+                   "a ROS 2 bag (bag:PATH[?topic=NAME&...], a bag folder, .db3 or .mcap), "
                    "udp://ADDR:PORT or sim:NAME[?key=value&...]."))
             << "\n"
             << toStd(QCoreApplication::translate(
@@ -123,8 +131,7 @@ int main(int argc, char** argv) {
   }
   std::cerr << "lidarbench-cli: "
             << lb::cli::toStd(
-                   QCoreApplication::translate("lb::cli", "unknown command '%1' (see --help)")
-                       .arg(args[0]))
+                   QCoreApplication::translate("lb::cli", "unknown command '%1' (see --help)").arg(args[0]))
             << "\n";
   return 2;
 }

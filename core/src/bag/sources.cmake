@@ -7,7 +7,7 @@ list(APPEND LB_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/mcap_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bag_source.cpp)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LB_SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
-pkg_check_modules(LB_ZSTD REQUIRED IMPORTED_TARGET libzstd)
-pkg_check_modules(LB_LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(LB_SQLITE3 REQUIRED IMPORTED_TARGET GLOBAL sqlite3)
+pkg_check_modules(LB_ZSTD REQUIRED IMPORTED_TARGET GLOBAL libzstd)
+pkg_check_modules(LB_LZ4 REQUIRED IMPORTED_TARGET GLOBAL liblz4)
 list(APPEND LB_CORE_PRIVATE_LIBS PkgConfig::LB_SQLITE3 PkgConfig::LB_ZSTD PkgConfig::LB_LZ4)
