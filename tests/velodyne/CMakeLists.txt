@@ -7,3 +7,6 @@ lb_add_qt_test(NAME test_velodyne_cli SOURCES test_velodyne_cli.cpp LABELS cli L
 add_executable(velodyne_make_fuzz_corpus EXCLUDE_FROM_ALL make_fuzz_corpus.cpp)
 target_link_libraries(velodyne_make_fuzz_corpus PRIVATE lidarbench_core lb_warnings)
 set_target_properties(velodyne_make_fuzz_corpus PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/tests")
+# ROS 2 bag of VLS-128 packets (Nebula's oracle).
+lb_add_qt_test(NAME test_bag_vls128 SOURCES test_bag_vls128.cpp LABELS velodyne)
+target_include_directories(test_bag_vls128 PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
