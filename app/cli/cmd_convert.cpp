@@ -8,22 +8,78 @@
 #include "cli_util.h"
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
+#include "lidarbench/io/bag.h"
 #include "lidarbench/io/formats.h"
 #include "lidarbench/util/text.h"
 #include "lidarbench/velodyne/capture.h"
 
 namespace lb::cli {
+namespace {
+
+// OUT.mcap: a capture's packets as VelodyneScan messages (lossless), or any source's frames as PointCloud2.
+int convertToMcap(const std::string& in, const std::string& out, const QCommandLineParser& parser) {
+  const bool capture = detectFormat(in) == FileFormat::Pcap;
+  const std::string messages = parser.isSet(QStringLiteral("messages"))
+                                   ? toStd(parser.value(QStringLiteral("messages")))
+                                   : (capture ? "packets" : "points");
+  if (messages != "packets" && messages != "points")
+    throw UsageError(toStd(QCoreApplication::translate("lb::cli", "--messages must be points or packets")));
+  if (messages == "packets") {
+    if (!capture)
+      throw UsageError(toStd(QCoreApplication::translate(
+          "lb::cli",
+          "convert: --messages packets needs a pcap capture as input (a bag is converted as points)")));
+    const CaptureToMcapResult r = writeCaptureAsMcap(in, out);
+    std::cout << toStd(QCoreApplication::translate("lb::cli",
+                                                   "%1 -> %2: %3 packets in %4 VelodyneScan messages")
+                           .arg(QString::fromStdString(in), QString::fromStdString(out))
+                           .arg(r.packets)
+                           .arg(r.messages))
+              << "\n";
+    return 0;
+  }
+  auto source = openSource(in, sourceOptions(parser));
+  McapWriter writer(out);
+  int64_t points = 0;
+  const int64_t frames = forEachFrame(*source, loopOptions(parser, "convert"), [&](Frame& frame) {
+    writer.writePointCloud("/points", frame);
+    points += static_cast<int64_t>(frame.size());
+  });
+  writer.close();
+  std::cout << toStd(QCoreApplication::translate("lb::cli",
+                                                 "%1 -> %2: %3 frames, %4 points (PointCloud2 on /points)")
+                         .arg(QString::fromStdString(in), QString::fromStdString(out))
+                         .arg(frames)
+                         .arg(points))
+            << "\n";
+  return 0;
+}
+
+}  // namespace
 
 int runConvert(const QStringList& args) {
   QCommandLineParser parser;
   parser.addOption({QStringLiteral("format"),
-                    QCoreApplication::translate("lb::cli", "Output format: pcd, ply, las, bin or csv."),
+                    QCoreApplication::translate("lb::cli", "Output format: pcd, ply, las, bin, csv or mcap."),
                     QStringLiteral("FMT")});
+  parser.addOption(
+      {QStringLiteral("messages"),
+       QCoreApplication::translate("lb::cli",
+                                   "MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, "
+                                   "captures only; their default)."),
+       QStringLiteral("KIND")});
   addDecoderOptions(parser);
   addFrameOptions(parser);
   if (!parseCommand(parser, args, specOf("convert"), 2, 2)) return 0;
   const std::string in = toStd(parser.positionalArguments()[0]);
   const std::string out = toStd(parser.positionalArguments()[1]);
+  const bool toMcap = parser.isSet(QStringLiteral("format"))
+                          ? toLower(toStd(parser.value(QStringLiteral("format")))) == "mcap"
+                          : extensionOf(out) == "mcap";
+  if (toMcap) return convertToMcap(in, out, parser);
+  if (parser.isSet(QStringLiteral("messages")))
+    throw UsageError(
+        toStd(QCoreApplication::translate("lb::cli", "convert: --messages applies to --format mcap only")));
   std::optional<FileFormat> format;
   if (parser.isSet(QStringLiteral("format"))) {
     format = formatFromName(toStd(parser.value(QStringLiteral("format"))));

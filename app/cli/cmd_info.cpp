@@ -77,7 +77,8 @@ int runInfo(const QStringList& args) {
   std::cout << toStd(trInfo("kind: %1").arg(QString::fromStdString(kindName(source->kind())))) << "\n";
   if (const auto n = source->frameCount()) std::cout << toStd(trInfo("frames: %1").arg(*n)) << "\n";
   if (source->nominalRate() > 0)
-    std::cout << toStd(trInfo("rate: %1 Hz").arg(QString::fromStdString(formatFixed(source->nominalRate(), 3))))
+    std::cout << toStd(
+                     trInfo("rate: %1 Hz").arg(QString::fromStdString(formatFixed(source->nominalRate(), 3))))
               << "\n";
   if (const auto sensor = source->sensor(); sensor && !sensor->model.empty())
     std::cout << toStd(trInfo("sensor: %1").arg(QString::fromStdString(sensor->model))) << "\n";

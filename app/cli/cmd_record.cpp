@@ -6,6 +6,8 @@
 
 #include "cli_util.h"
 #include "lidarbench/error.h"
+#include "lidarbench/io/bag.h"
+#include "lidarbench/util/text.h"
 #include "lidarbench/velodyne/live.h"
 
 namespace lb::cli {
@@ -24,12 +26,21 @@ int runRecord(const QStringList& args) {
                     tr("Position (GPS) packet port, 0 for none (default 8308)."), QStringLiteral("PORT")});
   parser.addOption({QStringLiteral("sensor-address"), tr("Accept packets only from this address."),
                     QStringLiteral("ADDR")});
+  parser.addOption(
+      {QStringLiteral("format"),
+       tr("pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension."),
+       QStringLiteral("FMT")});
   if (!parseCommand(parser, args, specOf("record"), 1, 1)) return 0;
   velodyne::RecordOptions o;
   o.endpoint = velodyne::parseUdpSpec(toStd(parser.positionalArguments()[0]));
   if (o.endpoint.port == 0) throw UsageError(toStd(tr("record: the data port must not be 0")));
   const std::string out = toStd(parser.value(QStringLiteral("out")));
   if (out.empty()) throw UsageError(toStd(tr("record: --out FILE.pcap is required")));
+  const std::string format = parser.isSet(QStringLiteral("format"))
+                                 ? toLower(toStd(parser.value(QStringLiteral("format"))))
+                                 : (extensionOf(out) == "mcap" ? "mcap" : "pcap");
+  if (format != "pcap" && format != "mcap")
+    throw UsageError(toStd(tr("record: --format must be pcap or mcap")));
   if (!parser.isSet(QStringLiteral("seconds")))
     throw UsageError(toStd(tr("record: --seconds S is required")));
   o.seconds = doubleOption(parser, QStringLiteral("seconds"), 0.0);
@@ -48,7 +59,18 @@ int runRecord(const QStringList& args) {
                            .arg(QString::fromStdString(out)))
               << std::endl;
   };
-  const velodyne::RecordResult r = velodyne::recordUdp(o, out);
+  // MCAP: the datagrams are recorded to a capture beside the output first, then packed into messages.
+  const std::string capture = format == "mcap" ? out + ".recording.pcap" : out;
+  const velodyne::RecordResult r = velodyne::recordUdp(o, capture);
+  if (format == "mcap") {
+    struct Remove {
+      std::string path;
+      ~Remove() { std::remove(path.c_str()); }
+    } removeCapture{capture};
+    if (r.dataPackets == 0)
+      throw Error(toStd(tr("%1: no data packets were received").arg(QString::fromStdString(out))));
+    writeCaptureAsMcap(capture, out);
+  }
   std::cout << toStd(tr("%1: %2 data packets, %3 position packets (%4 bytes) recorded from %5")
                          .arg(QString::fromStdString(out))
                          .arg(r.dataPackets)

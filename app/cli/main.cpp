@@ -49,7 +49,8 @@ const std::vector<CommandSpec>& commands() {
        QT_TRANSLATE_NOOP("lb::cli::commands", "Simulate a LiDAR in a labeled scene and write a dataset."),
        runSimulate},
       {"convert",
-       "convert IN OUT [--format pcd|ply|las|bin|csv] [--return strongest|last|dual] "
+       "convert IN OUT [--format pcd|ply|las|bin|csv|mcap] [--messages points|packets] [--return "
+       "strongest|last|dual] "
        "[--model vlp16|vlp16_hires|hdl32e|vlp32c|vls128] [--cut-angle DEG] [--min-range M] [--max-range M]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Convert a file, capture or dataset to another format."),
        runConvert},
@@ -59,7 +60,9 @@ const std::vector<CommandSpec>& commands() {
            "Describe a source: a bag's topics, types, message counts and time span; frames, rate "
            "and counters of any other."),
        runInfo},
-      {"record", "record udp://ADDR:PORT --out FILE.pcap --seconds S [--position-port 8308]",
+      {"record",
+       "record udp://ADDR:PORT --out FILE.pcap|FILE.mcap --seconds S [--format pcap|mcap] [--position-port "
+       "8308]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Record live Velodyne packets to a pcap file."), runRecord},
       {"replay", "replay FILE.pcap --to udp://ADDR:PORT [--rate R] [--loop]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Send a capture's packets at their recorded pace."), runReplay},

@@ -4,7 +4,10 @@ list(APPEND LB_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ros_messages.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bag_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/rosbag2_sqlite.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mcap_format.cpp
   ${CMAKE_CURRENT_LIST_DIR}/mcap_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/mcap_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/capture_to_mcap.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bag_source.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LB_SQLITE3 REQUIRED IMPORTED_TARGET GLOBAL sqlite3)

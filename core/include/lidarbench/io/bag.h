@@ -58,3 +58,18 @@ class McapWriter {
 };
 
 }  // namespace lb
+
+namespace lb {
+
+struct CaptureToMcapResult {
+  int64_t packets = 0, messages = 0;
+};
+// The Velodyne data packets of a capture (pcap/pcapng, UDP port 2368, 1206-byte payloads) as
+// velodyne_msgs/msg/VelodyneScan messages on `topic`, one per rotation (a new message where the first
+// block's azimuth wraps), each packet stamped with its capture time. The bag then decodes exactly like the
+// capture. Throws lb::Error naming the file.
+CaptureToMcapResult writeCaptureAsMcap(const std::string& capturePath, const std::string& mcapPath,
+                                       const std::string& topic = "/velodyne_packets",
+                                       McapWriter::Compression compression = McapWriter::Compression::Zstd);
+
+}  // namespace lb
