@@ -9,5 +9,5 @@ lb_add_qt_test(NAME test_io_pcl_compat SOURCES test_pcl_compat.cpp LABELS io
                LIBRARIES lb_io_test_util pcl_io pcl_common)
 target_include_directories(test_io_pcl_compat SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # ROS 2 bags: CDR, message types, rosbag2 sqlite3 and MCAP files built by hand, bad input.
-lb_add_qt_test(NAME test_io_bags SOURCES test_bags.cpp LABELS io LIBRARIES PkgConfig::LB_SQLITE3)
+lb_add_qt_test(NAME test_io_bags SOURCES test_bags.cpp LABELS io LIBRARIES PkgConfig::LB_SQLITE3 PkgConfig::LB_ZSTD PkgConfig::LB_LZ4)
 target_include_directories(test_io_bags PRIVATE "${PROJECT_SOURCE_DIR}/core/src")

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <lz4frame.h>
+#include <zstd.h>
 #include "bag/bag_reader.h"
 #include "bag/cdr.h"
 #include "bag/ros_messages.h"
@@ -75,6 +77,132 @@ std::vector<uint8_t> stringMessage(const std::string& s) {
   return w.take();
 }
 
+// MCAP bytes by hand, from the specification's record definitions (independent of our writer).
+struct Le {
+  std::vector<uint8_t> b;
+  Le& u8(uint8_t v) {
+    b.push_back(v);
+    return *this;
+  }
+  Le& u16(uint16_t v) { return n(v, 2); }
+  Le& u32(uint32_t v) { return n(v, 4); }
+  Le& u64(uint64_t v) { return n(v, 8); }
+  Le& n(uint64_t v, int k) {
+    for (int i = 0; i < k; ++i) b.push_back(uint8_t(v >> (8 * i)));
+    return *this;
+  }
+  Le& str(const std::string& s) {
+    u32(uint32_t(s.size()));
+    b.insert(b.end(), s.begin(), s.end());
+    return *this;
+  }
+  Le& raw(const std::vector<uint8_t>& d) {
+    b.insert(b.end(), d.begin(), d.end());
+    return *this;
+  }
+  Le& record(uint8_t op, const Le& content) {
+    u8(op);
+    u64(content.b.size());
+    return raw(content.b);
+  }
+};
+
+uint32_t crc32Of(const std::vector<uint8_t>& d) {
+  uint32_t c = 0xFFFFFFFFu;
+  for (uint8_t byte : d) {
+    c ^= byte;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+Le messageRecord(uint16_t channel, uint32_t seq, uint64_t logTime, const std::vector<uint8_t>& data) {
+  Le m;
+  m.u16(channel).u32(seq).u64(logTime).u64(logTime).raw(data);
+  Le r;
+  return r.record(0x05, m);
+}
+
+struct Fixture {
+  std::vector<uint8_t> bytes;
+  std::vector<std::vector<uint8_t>> messagesInTimeOrder;
+  size_t zstdDataAt = 0;  // offset of the zstd chunk's compressed bytes
+};
+
+// Schema + channel, an lz4 chunk (messages at t=30 and t=10), a zstd chunk (t=20); with `summary`, message
+// indexes after each chunk and a summary section (schema, channel, chunk indexes) the footer points to.
+Fixture buildMcapFixture(bool summary) {
+  const std::vector<uint8_t> m10 = encodePointCloud2(sampleFrame(5, false), {0, 10}, "a");
+  const std::vector<uint8_t> m20 = encodePointCloud2(sampleFrame(7, true), {0, 20}, "b");
+  const std::vector<uint8_t> m30 = encodePointCloud2(sampleFrame(9, false), {0, 30}, "c");
+  Le file;
+  file.raw({0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'});
+  file.record(0x01, Le().str("ros2").str("hand"));
+  Le schema;
+  schema.u16(1).str(kPointCloud2Type).str("ros2msg").str("uint32 height\n");
+  Le channel;
+  channel.u16(3).u16(1).str("/points").str("cdr").u32(0);
+  file.record(0x03, schema).record(0x04, channel);
+  Le chunkIndexes;
+  Fixture fx;
+  const auto chunk = [&](const std::string& compression,
+                         std::vector<std::pair<uint64_t, std::vector<uint8_t>>> msgs) {
+    Le records;
+    std::vector<std::pair<uint64_t, uint64_t>> index;
+    uint32_t seq = 0;
+    for (const auto& [t, data] : msgs) {
+      index.emplace_back(t, records.b.size());
+      records.raw(messageRecord(3, seq++, t, data).b);
+    }
+    std::vector<uint8_t> packed;
+    if (compression == "lz4") {
+      packed.resize(LZ4F_compressFrameBound(records.b.size(), nullptr));
+      packed.resize(
+          LZ4F_compressFrame(packed.data(), packed.size(), records.b.data(), records.b.size(), nullptr));
+    } else {
+      packed.resize(ZSTD_compressBound(records.b.size()));
+      packed.resize(ZSTD_compress(packed.data(), packed.size(), records.b.data(), records.b.size(), 1));
+    }
+    Le c;
+    c.u64(10).u64(30).u64(records.b.size()).u32(crc32Of(records.b)).str(compression).u64(packed.size());
+    const uint64_t chunkStart = file.b.size();
+    if (compression == "zstd") fx.zstdDataAt = chunkStart + 9 + c.b.size();
+    c.raw(packed);
+    file.record(0x06, c);
+    const uint64_t chunkLength = file.b.size() - chunkStart;
+    if (!summary) return;
+    const uint64_t indexAt = file.b.size();
+    Le entries;
+    for (const auto& [t, off] : index) entries.u64(t).u64(off);
+    Le mi;
+    mi.u16(3).u32(uint32_t(entries.b.size())).raw(entries.b);
+    file.record(0x07, mi);
+    Le offsets;
+    offsets.u16(3).u64(indexAt);
+    Le ci;
+    ci.u64(10).u64(30).u64(chunkStart).u64(chunkLength).u32(uint32_t(offsets.b.size())).raw(offsets.b);
+    ci.u64(file.b.size() - indexAt).str(compression).u64(packed.size()).u64(records.b.size());
+    chunkIndexes.record(0x08, ci);
+  };
+  chunk("lz4", {{30, m30}, {10, m10}});
+  chunk("zstd", {{20, m20}});
+  file.record(0x0F, Le().u32(0));
+  uint64_t summaryStart = 0;
+  if (summary) {
+    summaryStart = file.b.size();
+    file.record(0x03, schema).record(0x04, channel).raw(chunkIndexes.b);
+  }
+  file.record(0x02, Le().u64(summaryStart).u64(0).u32(0));
+  file.raw({0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'});
+  fx.bytes = file.b;
+  fx.messagesInTimeOrder = {m10, m20, m30};
+  return fx;
+}
+
+void writeBytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
 }  // namespace
 
 class TestBags : public QObject {
@@ -330,6 +458,119 @@ class TestBags : public QObject {
     std::ofstream(junk) << "not sqlite";
     e = test::errorOf([&] { openSource(junk); });
     QVERIFY2(e.contains("neither a rosbag2 sqlite3 file nor an MCAP file"), qPrintable(e));
+  }
+
+  void mcapHandBuiltFixtures() {
+    QTemporaryDir dir;
+    for (const bool summary : {false, true}) {
+      const Fixture fx = buildMcapFixture(summary);
+      const std::string path = dir.filePath(summary ? "indexed.mcap" : "linear.mcap").toStdString();
+      writeBytes(path, fx.bytes);
+      auto reader = openBagReader(path);
+      QCOMPARE(reader->storage(), std::string("mcap"));
+      QCOMPARE(reader->topics().size(), size_t(1));
+      QCOMPARE(reader->topics()[0].type, std::string(kPointCloud2Type));
+      QCOMPARE(reader->topics()[0].serialization, std::string("cdr"));
+      QCOMPARE(reader->topics()[0].messages, int64_t(3));
+      const auto refs = reader->messages("/points");
+      QCOMPARE(refs.size(), size_t(3));
+      for (size_t i = 0; i < 3; ++i) {
+        QCOMPARE(refs[i].logTimeNs, int64_t(10 * (i + 1)));
+        QVERIFY(reader->read(refs[i]) == fx.messagesInTimeOrder[i]);
+      }
+      auto source = openSource(path);
+      QCOMPARE(*source->frameCount(), int64_t(3));
+      QCOMPARE(source->readFrame(1).size(), size_t(7));
+      QCOMPARE(source->readFrame(1).timestamp, 20e-9);
+      QVERIFY(source->truth(source->readFrame(1)));
+    }
+  }
+
+  void mcapCorruptChunk() {
+    QTemporaryDir dir;
+    for (const bool summary : {false, true}) {
+      Fixture fx = buildMcapFixture(summary);
+      fx.bytes[fx.zstdDataAt + 12] ^= 0x5A;  // inside the zstd frame
+      const std::string path = dir.filePath(summary ? "bad_indexed.mcap" : "bad_linear.mcap").toStdString();
+      writeBytes(path, fx.bytes);
+      const QString e = test::errorOf([&] {
+        auto s = openSource(path);
+        for (int64_t i = 0; i < *s->frameCount(); ++i) s->readFrame(i);
+      });
+      QVERIFY2(e.contains(QString::fromStdString(path)) && e.contains("chunk") && !e.contains("UNEXPECTED"),
+               qPrintable(e));
+      // Indexed: found when the message is read, so the message is named.
+      if (summary) QVERIFY2(e.contains("topic /points, message 1"), qPrintable(e));
+    }
+    // Truncated anywhere: a clear error, never a crash.
+    const Fixture fx = buildMcapFixture(true);
+    for (size_t keep = 0; keep < fx.bytes.size(); keep += 37) {
+      const std::string path = dir.filePath("cut.mcap").toStdString();
+      writeBytes(path, std::vector<uint8_t>(fx.bytes.begin(), fx.bytes.begin() + std::ptrdiff_t(keep)));
+      const QString e = test::errorOf([&] {
+        auto s = openSource(path);
+        for (int64_t i = 0; i < *s->frameCount(); ++i) s->readFrame(i);
+      });
+      QVERIFY2(!e.contains("UNEXPECTED"), qPrintable(e));
+    }
+  }
+
+  void mcapWriterRoundTrip() {
+    QTemporaryDir dir;
+    using C = McapWriter::Compression;
+    for (const C compression : {C::None, C::Zstd, C::Lz4}) {
+      const std::string path = dir.filePath(QStringLiteral("rt%1.mcap").arg(int(compression))).toStdString();
+      std::vector<Frame> frames;
+      {
+        McapWriter w(path, compression, 4096);  // small chunks: several per file
+        for (int i = 0; i < 6; ++i) {
+          frames.push_back(sampleFrame(300 + 50 * size_t(i), i % 2 == 1));
+          frames.back().timestamp = 1700000000.0 + 0.1 * i;
+          w.writePointCloud("/points", frames.back());
+        }
+        QVERIFY(!std::filesystem::exists(path));  // atomic: nothing before close()
+        w.close();
+      }
+      auto source = openSource("bag:" + path);
+      QCOMPARE(*source->frameCount(), int64_t(frames.size()));
+      for (size_t i = 0; i < frames.size(); ++i) {
+        const Frame& f = frames[i];
+        const Frame g = source->readFrame(int64_t(i));
+        QCOMPARE(g.size(), f.size());
+        QVERIFY(std::memcmp(g.x.data(), f.x.data(), 4 * f.size()) == 0);
+        QVERIFY(std::memcmp(g.y.data(), f.y.data(), 4 * f.size()) == 0);
+        QVERIFY(std::memcmp(g.z.data(), f.z.data(), 4 * f.size()) == 0);
+        QVERIFY(std::memcmp(g.intensity.data(), f.intensity.data(), 4 * f.size()) == 0);
+        QVERIFY(std::memcmp(g.azimuth.data(), f.azimuth.data(), 4 * f.size()) == 0);
+        QVERIFY(std::memcmp(g.timeOffset.data(), f.timeOffset.data(), 4 * f.size()) == 0);
+        QCOMPARE(g.ring, f.ring);
+        QCOMPARE(g.returnIndex, f.returnIndex);
+        QCOMPARE(g.labels, f.labels);
+        QCOMPARE(g.attributes, f.attributes);
+        QVERIFY(std::fabs(g.timestamp - f.timestamp) < 1e-6);
+      }
+    }
+  }
+
+  // A capture → MCAP of VelodyneScan messages decodes to exactly the capture's frames.
+  void mcapFromCaptureDecodesLikeTheCapture() {
+    QTemporaryDir dir;
+    const std::string pcap = test::testData("velodyne/hdl32e_example.pcap");
+    QVERIFY(!pcap.empty());
+    const std::string path = dir.filePath("hdl.mcap").toStdString();
+    const CaptureToMcapResult r = writeCaptureAsMcap(pcap, path);
+    QVERIFY(r.packets > 800 && r.messages >= 6);
+    auto fromPcap = openSource(pcap);
+    auto fromBag = openSource(path);
+    QCOMPARE(*fromBag->frameCount(), *fromPcap->frameCount());
+    for (int64_t i = 0; i < *fromPcap->frameCount(); ++i) {
+      const Frame a = fromPcap->readFrame(i), b = fromBag->readFrame(i);
+      QCOMPARE(b.x, a.x);
+      QCOMPARE(b.z, a.z);
+      QCOMPARE(b.timeOffset, a.timeOffset);
+      QCOMPARE(b.partial, a.partial);
+      QCOMPARE(b.timestamp, a.timestamp);
+    }
   }
 
   void cliInfo() {
