@@ -8,7 +8,9 @@ lb_add_qt_test(NAME test_crash_safety SOURCES test_crash_safety.cpp LABELS label
 add_dependencies(test_crash_safety label_save_child)
 
 # The bad-input matrix of the README: lidarbench-cli on malformed inputs of every kind (label cli).
-lb_add_qt_test(NAME test_bad_input SOURCES test_bad_input.cpp LABELS cli LIBRARIES Qt6::Network TIMEOUT 600)
+lb_add_qt_test(NAME test_bad_input SOURCES test_bad_input.cpp LABELS cli LIBRARIES Qt6::Network PkgConfig::LB_SQLITE3
+               TIMEOUT 600)
+target_include_directories(test_bad_input PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 add_dependencies(test_bad_input lidarbench-cli)
 get_property(lb_plugin_targets GLOBAL PROPERTY LB_PLUGIN_TARGETS)
 if(lb_plugin_targets)

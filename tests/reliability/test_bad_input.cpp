@@ -15,7 +15,11 @@
 #include <functional>
 #include <thread>
 
+#include "../io/bag_test_util.h"
+#include "bag/cdr.h"
+#include "bag/ros_messages.h"
 #include "lidarbench/atomic_file.h"
+#include "lidarbench/io/bag.h"
 #include "lidarbench/io/formats.h"
 #include "lidarbench/velodyne/packet_writer.h"
 #include "test_support.h"
@@ -81,6 +85,82 @@ struct Case {
   int exitCode;                        // 1 bad input, 2 bad usage
   QString names;                       // the message must contain this (the file or the option)
 };
+
+// ROS 2 bags: a rosbag2 sqlite3 file with one message on `topic` of `type`, as bytes.
+Bytes db3With(const std::string& topic, const std::string& type, const Bytes& message) {
+  QTemporaryDir dir;
+  const std::string path = dir.filePath("b.db3").toStdString();
+  test::writeDb3(path, {{topic, type}}, {{0, 1000, message}});
+  return readFileBytes(path);
+}
+
+// An MCAP of ours (zstd chunk, CRC) with one byte of its chunk flipped.
+Bytes corruptMcap() {
+  QTemporaryDir dir;
+  const std::string path = dir.filePath("c.mcap").toStdString();
+  McapWriter w(path);
+  Frame f = smallFrame();
+  f.attributes |= Frame::kRing | Frame::kAzimuth | Frame::kTime | Frame::kReturn;
+  w.writePointCloud("/points", f);
+  w.close();
+  Bytes b = readFileBytes(path);
+  b[120] ^= 0x5A;  // past the header record (39 bytes) and the chunk's fields (53): its zstd frame
+  return b;
+}
+
+std::vector<Case> bagCases() {
+  Bytes realDb3 = readFileBytes(test::testData("rosbag2/vls128/1614315746471294674_0.db3"));
+  realDb3.resize(realDb3.size() / 2);
+  bag::CdrWriter scan;
+  scan.i32(1);
+  scan.u32(0);
+  scan.string("velodyne");
+  scan.u32(0x40000000);  // 2^30 packets in a few bytes
+  Frame f = smallFrame();
+  f.attributes |= Frame::kRing | Frame::kAzimuth | Frame::kTime | Frame::kReturn;
+  Bytes shortCloud = bag::encodePointCloud2(f, {1, 0}, "lidar");
+  {
+    // data shorter than row_step × height: its length field (before data and is_dense) and bytes cut by 100.
+    const size_t dataSize = f.size() * 27, lengthAt = shortCloud.size() - 1 - dataSize - 4;
+    const uint32_t shorter = uint32_t(dataSize - 100);
+    std::memcpy(shortCloud.data() + lengthAt, &shorter, 4);
+    shortCloud.erase(shortCloud.end() - 101, shortCloud.end() - 1);
+  }
+  const QStringList convert = {"convert", "bag:@T@/b.db3", "@T@/out"};
+  return {
+      {"ROS 2 bag", "truncated db3", {{"b.db3", realDb3}}, convert, 1, "b.db3"},
+      {"ROS 2 bag",
+       "corrupt MCAP chunk",
+       {{"c.mcap", corruptMcap()}},
+       {"convert", "@T@/c.mcap", "@T@/out"},
+       1,
+       "c.mcap: topic /points, message 0"},
+      {"ROS 2 bag",
+       "CDR sequence length past the buffer",
+       {{"b.db3", db3With("/packets", bag::kVelodyneScanType, scan.take())}},
+       convert,
+       1,
+       "b.db3: topic /packets, message 0"},
+      {"ROS 2 bag",
+       "PointCloud2 data shorter than row_step × height",
+       {{"b.db3", db3With("/cloud", bag::kPointCloud2Type, shortCloud)}},
+       convert,
+       1,
+       "b.db3: topic /cloud, message 0"},
+      {"ROS 2 bag",
+       "topic of an unsupported type",
+       {{"b.db3", db3With("/chatter", "std_msgs/msg/String", Bytes(12, 0))}},
+       convert,
+       1,
+       "std_msgs/msg/String"},
+      {"ROS 2 bag",
+       "unknown bag: key",
+       {{"b.db3", realDb3}},
+       {"convert", "bag:@T@/b.db3?topik=/x", "@T@/out"},
+       2,
+       "topik"},
+  };
+}
 
 std::string datasetPcd() {
   return std::string("ds/frames/frame_000000.pcd");
@@ -325,6 +405,12 @@ std::vector<Case> cases() {
   return c;
 }
 
+std::vector<Case> allCases() {
+  std::vector<Case> c = cases();
+  for (Case& b : bagCases()) c.push_back(std::move(b));
+  return c;
+}
+
 QString describe(int code, const QString& out, const QString& err) {
   return QStringLiteral("exit %1\nstdout: %2\nstderr: %3").arg(code).arg(out, err);
 }
@@ -395,13 +481,13 @@ class TestBadInput : public QObject {
 
   void matrix_data() {
     QTest::addColumn<int>("index");
-    const auto all = cases();
+    const auto all = allCases();
     for (size_t i = 0; i < all.size(); ++i)
       QTest::newRow(qPrintable(QStringLiteral("%1: %2").arg(all[i].kind, all[i].name))) << int(i);
   }
   void matrix() {
     QFETCH(int, index);
-    const Case c = cases()[static_cast<size_t>(index)];
+    const Case c = allCases()[static_cast<size_t>(index)];
     QTemporaryDir dir;
     for (const auto& [rel, bytes] : c.files) {
       const QString path = dir.filePath(QString::fromStdString(rel));

@@ -159,10 +159,13 @@ BagSource::BagSource(const BagSourceSpec& spec, const SourceOptions& options)
 BagSource::~BagSource() = default;
 
 void BagSource::fail(int64_t message, const std::string& what) const {
+  // The storage's message may start with the same path; say it once.
+  const std::string prefix = name_ + ": ";
+  const std::string text = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
   throw Error(QCoreApplication::translate("lb::Bag", "%1: topic %2, message %3: %4")
                   .arg(q(name_), q(topic_.name))
                   .arg(message)
-                  .arg(q(what))
+                  .arg(q(text))
                   .toStdString());
 }
 

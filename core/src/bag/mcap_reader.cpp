@@ -136,7 +136,7 @@ class McapBag : public BagReader {
   }
 
   std::vector<uint8_t> inflate(McapFile& f, const Record& r) {
-    const std::string what = where(f, int64_t(r.offset)) + " chunk";
+    const std::string what = f.path + ": chunk at offset " + std::to_string(r.offset);
     Fields c(r.content, what);
     c.u64();  // message start time
     c.u64();  // message end time
