@@ -44,5 +44,7 @@ bool looksLikeBag(const std::string& path);
 
 std::unique_ptr<BagReader> openSqliteBag(const std::vector<std::string>& files, const std::string& name);
 std::unique_ptr<BagReader> openMcapBag(const std::vector<std::string>& files, const std::string& name);
+// An MCAP file in memory (fuzzing, tests).
+std::unique_ptr<BagReader> openMcapBytes(std::vector<uint8_t> bytes, const std::string& name);
 
 }  // namespace lb::bag

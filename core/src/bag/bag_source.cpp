@@ -96,7 +96,11 @@ class BagSource::Decoder {
 };
 
 BagSource::BagSource(const BagSourceSpec& spec, const SourceOptions& options)
-    : name_(spec.path), reader_(openBagReader(spec.path)), options_(options) {
+    : BagSource(openBagReader(spec.path), spec, options) {}
+
+BagSource::BagSource(std::unique_ptr<BagReader> reader, const BagSourceSpec& spec,
+                     const SourceOptions& options)
+    : name_(spec.path), reader_(std::move(reader)), options_(options) {
   const auto& topics = reader_->topics();
   if (!spec.topic.empty()) {
     const auto it =

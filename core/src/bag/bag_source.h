@@ -28,6 +28,8 @@ BagSourceSpec parseBagSpec(const std::string& spec);
 class BagSource : public FrameSource {
  public:
   BagSource(const BagSourceSpec& spec, const SourceOptions& options);
+  // Over an opened reader (fuzzing, tests); spec.path names it in messages.
+  BagSource(std::unique_ptr<BagReader> reader, const BagSourceSpec& spec, const SourceOptions& options);
   ~BagSource() override;
 
   Kind kind() const override { return Kind::Recording; }

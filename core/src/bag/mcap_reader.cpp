@@ -23,6 +23,8 @@ QString q(const std::string& s) {
 struct McapFile {
   std::string path;
   std::ifstream in;
+  std::vector<uint8_t> memory;  // instead of `in` (fuzzing, tests)
+  bool inMemory = false;
   uint64_t size = 0;
 };
 
@@ -36,6 +38,19 @@ class McapBag : public BagReader {
  public:
   McapBag(const std::vector<std::string>& files, std::string name) : name_(std::move(name)) {
     for (uint32_t i = 0; i < files.size(); ++i) open(i, files[i]);
+    finishTopics();
+  }
+  McapBag(std::vector<uint8_t> bytes, std::string name) : name_(std::move(name)) {
+    auto f = std::make_unique<McapFile>();
+    f->path = name_;
+    f->memory = std::move(bytes);
+    f->inMemory = true;
+    f->size = f->memory.size();
+    files_.push_back(std::move(f));
+    load(0, *files_.back());
+    finishTopics();
+  }
+  void finishTopics() {
     for (auto& [topic, refs] : byTopic_) {
       std::stable_sort(refs.begin(), refs.end(), [](const BagMessageRef& a, const BagMessageRef& b) {
         return a.logTimeNs < b.logTimeNs;
@@ -91,6 +106,10 @@ class McapBag : public BagReader {
 
   void readAt(McapFile& f, uint64_t offset, uint8_t* to, uint64_t n) {
     if (offset > f.size || n > f.size - offset) bad(f, offset, "record runs past the end of the file");
+    if (f.inMemory) {
+      std::copy_n(f.memory.data() + offset, n, to);
+      return;
+    }
     f.in.clear();
     f.in.seekg(std::streamoff(offset));
     f.in.read(reinterpret_cast<char*>(to), std::streamsize(n));
@@ -196,7 +215,9 @@ class McapBag : public BagReader {
     f->in.seekg(0, std::ios::end);
     f->size = uint64_t(f->in.tellg());
     files_.push_back(std::move(f));
-    McapFile& file = *files_.back();
+    load(index, *files_.back());
+  }
+  void load(uint32_t index, McapFile& file) {
     uint8_t magic[8] = {};
     if (file.size < 8 + 9) bad(file, 0, "too short for an MCAP file");
     readAt(file, 0, magic, 8);
@@ -306,6 +327,10 @@ class McapBag : public BagReader {
 
 std::unique_ptr<BagReader> openMcapBag(const std::vector<std::string>& files, const std::string& name) {
   return std::make_unique<McapBag>(files, name);
+}
+
+std::unique_ptr<BagReader> openMcapBytes(std::vector<uint8_t> bytes, const std::string& name) {
+  return std::make_unique<McapBag>(std::move(bytes), name);
 }
 
 }  // namespace lb::bag
