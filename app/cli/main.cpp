@@ -20,6 +20,7 @@ int runRecord(const QStringList& args);
 int runReplay(const QStringList& args);
 int runMerge(const QStringList& args);
 int runSweep(const QStringList& args);
+int runInfo(const QStringList& args);
 
 const std::vector<CommandSpec>& commands() {
   static const std::vector<CommandSpec> list = {
@@ -59,11 +60,20 @@ const std::vector<CommandSpec>& commands() {
        QT_TRANSLATE_NOOP("lb::cli::commands", "Simulate a LiDAR in a labeled scene and write a dataset."),
        runSimulate},
       {"convert",
-       "convert IN OUT [--format pcd|ply|las|bin|csv] [--return strongest|last|dual] "
-       "[--model vlp16|vlp16_hires|hdl32e|vlp32c] [--cut-angle DEG] [--min-range M] [--max-range M]",
+       "convert IN OUT [--format pcd|ply|las|bin|csv|mcap] [--messages points|packets] [--return "
+       "strongest|last|dual] "
+       "[--model vlp16|vlp16_hires|hdl32e|vlp32c|vls128] [--cut-angle DEG] [--min-range M] [--max-range M]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Convert a file, capture or dataset to another format."),
        runConvert},
-      {"record", "record udp://ADDR:PORT --out FILE.pcap --seconds S [--position-port 8308]",
+      {"info", "info SOURCE",
+       QT_TRANSLATE_NOOP(
+           "lb::cli::commands",
+           "Describe a source: a bag's topics, types, message counts and time span; frames, rate "
+           "and counters of any other."),
+       runInfo},
+      {"record",
+       "record udp://ADDR:PORT --out FILE.pcap|FILE.mcap --seconds S [--format pcap|mcap] [--position-port "
+       "8308]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Record live Velodyne packets to a pcap file."), runRecord},
       {"replay", "replay FILE.pcap --to udp://ADDR:PORT [--rate R] [--loop]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Send a capture's packets at their recorded pace."), runReplay},
@@ -93,6 +103,7 @@ void printHelp() {
             << toStd(QCoreApplication::translate(
                    "lb::cli",
                    "SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), a dataset root, "
+                   "a ROS 2 bag (bag:PATH[?topic=NAME&...], a bag folder, .db3 or .mcap), "
                    "udp://ADDR:PORT or sim:NAME[?key=value&...]."))
             << "\n"
             << toStd(QCoreApplication::translate(

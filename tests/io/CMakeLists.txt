@@ -10,3 +10,6 @@ lb_add_qt_test(NAME test_io_pcl_compat SOURCES test_pcl_compat.cpp LABELS io
 target_include_directories(test_io_pcl_compat SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 # Every tests/data file the data README lists with a sha256 exists and matches it.
 lb_add_qt_test(NAME test_io_data_integrity SOURCES test_data_integrity.cpp LABELS io)
+# ROS 2 bags: CDR, message types, rosbag2 sqlite3 and MCAP files built by hand, bad input.
+lb_add_qt_test(NAME test_io_bags SOURCES test_bags.cpp LABELS io LIBRARIES PkgConfig::LB_SQLITE3 PkgConfig::LB_ZSTD PkgConfig::LB_LZ4)
+target_include_directories(test_io_bags PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
