@@ -1,6 +1,7 @@
 // lidarbench-cli convert IN OUT [--format …] [decoder options]
 // A single-frame file to a file writes that file; a capture or a dataset to a directory writes a dataset
-// root (OUT/frames/frame_NNNNNN.<ext> + index.csv, with labels/ and objects/ when the input has them).
+// root (OUT/frames/frame_NNNNNN.<ext> + index.csv, with labels/ and objects/ when the input has them);
+// --format hdf5 (or OUT.h5) writes every frame into one HDF5 file.
 #include <QCoreApplication>
 #include <filesystem>
 #include <iostream>
@@ -9,15 +10,18 @@
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
 #include "lidarbench/io/formats.h"
+#include "lidarbench/io/hdf5.h"
 #include "lidarbench/util/text.h"
 #include "lidarbench/velodyne/capture.h"
+#include "recording_output.h"
 
 namespace lb::cli {
 
 int runConvert(const QStringList& args) {
   QCommandLineParser parser;
   parser.addOption({QStringLiteral("format"),
-                    QCoreApplication::translate("lb::cli", "Output format: pcd, ply, las, bin or csv."),
+                    QCoreApplication::translate(
+                        "lb::cli", "Output format: pcd, ply, las, bin, csv, or hdf5 (one file OUT.h5)."),
                     QStringLiteral("FMT")});
   addDecoderOptions(parser);
   addFrameOptions(parser);
@@ -33,6 +37,15 @@ int runConvert(const QStringList& args) {
   }
 
   auto source = openSource(in, sourceOptions(parser));
+  if (format == FileFormat::Hdf5 || (!format && detectFormat(out) == FileFormat::Hdf5)) {
+    const auto [frames, points] = convertToHdf5(*source, in, out, parser);
+    std::cout << toStd(QCoreApplication::translate("lb::cli", "%1 -> %2: %3 frames, %4 points")
+                           .arg(QString::fromStdString(in), QString::fromStdString(out))
+                           .arg(frames)
+                           .arg(points))
+              << "\n";
+    return 0;
+  }
   const auto count = source->frameCount();
   const bool singleFrame = source->kind() == FrameSource::Kind::Recording && count && *count == 1 &&
                            detectFormat(in) != FileFormat::Pcap && !std::filesystem::is_directory(in);
@@ -57,10 +70,12 @@ int runConvert(const QStringList& args) {
             .arg(QString::fromStdString(out))));
   const ClassTable classes = [&] {
     if (auto* ds = dynamic_cast<DatasetSource*>(source.get())) return ds->classes();
+    if (auto* h5 = dynamic_cast<Hdf5Source*>(source.get())) return h5->metadata().classes;
     return ClassTable::builtin();
   }();
   DatasetWriter writer(out, classes);
   std::vector<IndexRow> index;
+  std::vector<PoseRow> poses;
   int64_t points = 0;
   FrameLoopOptions loop = loopOptions(parser, "convert");
   const int64_t frames = forEachFrame(*source, loop, [&](Frame& frame) {
@@ -69,8 +84,11 @@ int runConvert(const QStringList& args) {
                       truth ? std::span<const uint32_t>(truth->points) : std::span<const uint32_t>{});
     if (truth) writer.writeLabels(frame.index, frame, *truth);
     index.push_back({frame.index, frame.partial, static_cast<int64_t>(frame.size()), frame.timestamp});
+    if (const auto pose = storedPose(*source, frame.index))
+      poses.push_back({frame.index, frame.timestamp, *pose});
     points += static_cast<int64_t>(frame.size());
   });
+  if (!poses.empty()) writer.writePoses(poses);
   writer.writeIndex(index);
   if (auto* capture = dynamic_cast<velodyne::VelodyneCapture*>(source.get())) {
     // Record the decoder settings that define these frames and point indices (DESIGN section 8).

@@ -1,4 +1,5 @@
-// lidarbench-cli simulate --scene NAME|FILE --frames N --out DIR [--format pcd|las|bin|csv|pcap] [--seed S]
+// lidarbench-cli simulate --scene NAME|FILE --frames N --out DIR [--format pcd|las|bin|csv|pcap|hdf5|range]
+// [--seed S]
 // [--sensor NAME] Writes a labeled dataset root (DESIGN section 5) from the virtual LiDAR and prints, per
 // frame, the idler paper's Table 1 figures: points in all, within 5 m, and within 5 m after ground removal.
 #include <QCoreApplication>
@@ -12,9 +13,11 @@
 #include "cli_util.h"
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
+#include "lidarbench/sim/range_image.h"
 #include "lidarbench/sim/sim_source.h"
 #include "lidarbench/sim/simulated_capture.h"
 #include "lidarbench/util/text.h"
+#include "recording_output.h"
 
 namespace lb::cli {
 
@@ -36,7 +39,9 @@ int runSimulate(const QStringList& args) {
   parser.addOption(
       {QStringLiteral("format"),
        QCoreApplication::translate(
-           "lb::cli", "Frame format: pcd (default), las, bin, csv, ply or pcap (Velodyne sensors)."),
+           "lb::cli",
+           "Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one "
+           "file) or range (16-bit PNG range, intensity and label images)."),
        QStringLiteral("FMT")});
   parser.addOption(
       {QStringLiteral("seed"),
@@ -59,12 +64,13 @@ int runSimulate(const QStringList& args) {
   const auto frames = framesOption(parser);
   if (!frames)
     throw UsageError(toStd(QCoreApplication::translate("lb::cli", "simulate: --frames N is required")));
-  const FileFormat format = parser.isSet(QStringLiteral("format"))
-                                ? formatFromName(toStd(parser.value(QStringLiteral("format"))))
-                                : FileFormat::Pcd;
-  if (format == FileFormat::Laz || format == FileFormat::Unknown)
+  const std::string formatText =
+      parser.isSet(QStringLiteral("format")) ? toLower(toStd(parser.value(QStringLiteral("format")))) : "pcd";
+  const bool rangeImages = formatText == "range";
+  const FileFormat format = rangeImages ? FileFormat::Unknown : formatFromName(formatText);
+  if (format == FileFormat::Laz || (format == FileFormat::Unknown && !rangeImages))
     throw UsageError(toStd(QCoreApplication::translate(
-        "lb::cli", "simulate: --format must be pcd, las, bin, csv, ply or pcap")));
+        "lb::cli", "simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range")));
 
   sim::SimSpec spec = sim::parseSimSpec(startsWith(scene, "sim:") ? scene : "sim:" + scene);
   if (parser.isSet(QStringLiteral("seed")))
@@ -90,7 +96,12 @@ int runSimulate(const QStringList& args) {
 
   std::vector<sim::FrameSummary> summaries;
   Progress progress("simulate");
-  if (format == FileFormat::Pcap) {
+  if (rangeImages) {
+    sim::writeRangeImages(
+        *simulator, *frames, out, [&](int64_t done) { progress.update(done, frames); }, &summaries);
+  } else if (format == FileFormat::Hdf5) {
+    simulateToHdf5(*simulator, spec, scene, *frames, out, summaries);
+  } else if (format == FileFormat::Pcap) {
     sim::writeSimulatedCapture(
         *simulator, *frames, out, [&](int64_t done) { progress.update(done, frames); }, &summaries);
   } else {
@@ -118,7 +129,7 @@ int runSimulate(const QStringList& args) {
                          .arg(QString::fromStdString(scene), QString::fromStdString(out))
                          .arg(*frames)
                          .arg(QString::fromStdString(simulator->sensor().name),
-                              QString::fromStdString(formatName(format)))
+                              QString::fromStdString(rangeImages ? formatText : formatName(format)))
                          .arg(simulator->frameRate(), 0, 'g', 4))
             << "\n";
   // Machine-readable columns (never translated), one row per frame, as in the idler paper's Table 1.

@@ -43,12 +43,12 @@ const std::vector<CommandSpec>& commands() {
        QT_TRANSLATE_NOOP("lb::cli::commands", "Render a frame offscreen to a PNG image (no display needed)."),
        runRender},
       {"simulate",
-       "simulate --scene NAME|FILE --frames N --out DIR [--format pcd|las|bin|csv|pcap] [--seed S] [--sensor "
-       "NAME]",
+       "simulate --scene NAME|FILE --frames N --out DIR|FILE.h5 [--format pcd|las|bin|csv|pcap|hdf5|range] "
+       "[--seed S] [--sensor NAME]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Simulate a LiDAR in a labeled scene and write a dataset."),
        runSimulate},
       {"convert",
-       "convert IN OUT [--format pcd|ply|las|bin|csv] [--return strongest|last|dual] "
+       "convert IN OUT [--format pcd|ply|las|bin|csv|hdf5] [--return strongest|last|dual] "
        "[--model vlp16|vlp16_hires|hdl32e|vlp32c] [--cut-angle DEG] [--min-range M] [--max-range M]",
        QT_TRANSLATE_NOOP("lb::cli::commands", "Convert a file, capture or dataset to another format."),
        runConvert},
@@ -76,7 +76,7 @@ void printHelp() {
   std::cout << "\n"
             << toStd(QCoreApplication::translate(
                    "lb::cli",
-                   "SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), a dataset root, "
+                   "SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, "
                    "udp://ADDR:PORT or sim:NAME[?key=value&...]."))
             << "\n"
             << toStd(QCoreApplication::translate(

@@ -16,6 +16,10 @@ find_package(embree 3 REQUIRED)  # target `embree`
 find_package(TBB QUIET)
 find_package(Threads REQUIRED)
 
+# HDF5: the serial build by name (Debian's plain "hdf5" pkg-config alternative may point at the MPI one).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LB_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+
 find_path(PCAP_INCLUDE_DIR pcap/pcap.h REQUIRED)
 find_library(PCAP_LIBRARY pcap REQUIRED)
 add_library(lb_pcap INTERFACE)

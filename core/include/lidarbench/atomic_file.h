@@ -36,4 +36,21 @@ class DirectoryTransaction {
   bool staged_ = false, committed_ = false;
 };
 
+// A file written by a library that wants a path (HDF5, …): it writes to path() — a hidden temp file
+// beside the target — and commit() fsyncs it and renames it over the target; destroyed without commit(),
+// the temp file is removed.
+class StagedFile {
+ public:
+  explicit StagedFile(std::string target);
+  ~StagedFile();
+  StagedFile(const StagedFile&) = delete;
+  StagedFile& operator=(const StagedFile&) = delete;
+  const std::string& path() const { return staging_; }
+  void commit();
+
+ private:
+  std::string target_, staging_;
+  bool committed_ = false;
+};
+
 }  // namespace lb

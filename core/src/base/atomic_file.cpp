@@ -180,4 +180,36 @@ void DirectoryTransaction::commit() {
   fsyncDirectory(parentOf(target_));
 }
 
+StagedFile::StagedFile(std::string target) : target_(std::move(target)) {
+  const std::string dir = parentOf(target_);
+  makeDirectories(dir);
+  staging_ = dir + "/." + fs::path(target_).filename().string() + ".tmp-" + randomSuffix();
+}
+
+StagedFile::~StagedFile() {
+  if (!committed_) ::unlink(staging_.c_str());
+}
+
+void StagedFile::commit() {
+  if (committed_) return;
+  const auto fail = [&](const QString& what, int err) {
+    ::unlink(staging_.c_str());
+    committed_ = true;
+    throw Error(
+        what.arg(QString::fromStdString(target_), QString::fromStdString(errnoText(err))).toStdString());
+  };
+  const int fd = ::open(staging_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(QCoreApplication::translate("lb::AtomicFile", "%1: cannot write: %2"), errno);
+  if (::fsync(fd) != 0) {
+    const int err = errno;
+    ::close(fd);
+    fail(QCoreApplication::translate("lb::AtomicFile", "%1: cannot write: %2"), err);
+  }
+  ::close(fd);
+  if (::rename(staging_.c_str(), target_.c_str()) != 0)
+    fail(QCoreApplication::translate("lb::AtomicFile", "%1: cannot replace: %2"), errno);
+  committed_ = true;
+  fsyncDirectory(parentOf(target_));
+}
+
 }  // namespace lb

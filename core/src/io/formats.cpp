@@ -33,6 +33,8 @@ std::string formatName(FileFormat f) {
       return "csv";
     case FileFormat::Pcap:
       return "pcap";
+    case FileFormat::Hdf5:
+      return "hdf5";
     case FileFormat::Unknown:
       break;
   }
@@ -47,14 +49,15 @@ FileFormat formatFromName(const std::string& name) {
   if (n == "bin" || n == "kitti") return FileFormat::KittiBin;
   if (n == "csv" || n == "xyz" || n == "txt") return FileFormat::Csv;
   if (n == "pcap") return FileFormat::Pcap;
+  if (n == "hdf5" || n == "h5") return FileFormat::Hdf5;
   throw UsageError(QCoreApplication::translate(
-                       "lb::Formats", "unknown format '%1' (expected pcd, ply, las, bin, csv or pcap)")
+                       "lb::Formats", "unknown format '%1' (expected pcd, ply, las, bin, csv, pcap or hdf5)")
                        .arg(q(name))
                        .toStdString());
 }
 
 std::string extensionFor(FileFormat f) {
-  return formatName(f);
+  return f == FileFormat::Hdf5 ? "h5" : formatName(f);
 }
 
 FileFormat detectFormat(const std::string& path) {
@@ -73,6 +76,7 @@ FileFormat detectFormat(const std::string& path) {
         uint32_t(magic[0]) | uint32_t(magic[1]) << 8 | uint32_t(magic[2]) << 16 | uint32_t(magic[3]) << 24;
     if (m == 0xa1b2c3d4 || m == 0xd4c3b2a1 || m == 0xa1b23c4d || m == 0x4d3cb2a1 || m == 0x0a0d0d0a)
       return FileFormat::Pcap;
+    if (got >= 8 && std::memcmp(magic, "\x89HDF\r\n\x1a\n", 8) == 0) return FileFormat::Hdf5;
     if (std::memcmp(magic, "LASF", 4) == 0) return ext == "laz" ? FileFormat::Laz : FileFormat::Las;
     if (std::memcmp(magic, "ply", 3) == 0 && (magic[3] == '\n' || magic[3] == '\r')) return FileFormat::Ply;
   }
@@ -83,6 +87,7 @@ FileFormat detectFormat(const std::string& path) {
   if (ext == "bin") return FileFormat::KittiBin;
   if (ext == "csv" || ext == "xyz" || ext == "txt" || ext == "asc") return FileFormat::Csv;
   if (ext == "pcap" || ext == "pcapng") return FileFormat::Pcap;
+  if (ext == "h5" || ext == "hdf5") return FileFormat::Hdf5;
   // PCD files may start with a comment or VERSION line.
   if (got >= 1 && (magic[0] == '#' || std::memcmp(magic, "VERSION", 7) == 0)) return FileFormat::Pcd;
   return FileFormat::Unknown;
@@ -119,6 +124,7 @@ Frame readFrameFile(const std::string& path, const ReadOptions& options) {
     case FileFormat::Laz:
       throw Error(io::lazRefusalMessage(path));
     case FileFormat::Pcap:
+    case FileFormat::Hdf5:
       throw Error(
           QCoreApplication::translate(
               "lb::Formats", "%1: a capture holds many frames; open it as a SOURCE, not as a single frame")

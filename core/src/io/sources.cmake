@@ -10,3 +10,13 @@ list(APPEND LB_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/las_write.cpp
   ${CMAKE_CURRENT_LIST_DIR}/csv.cpp
   ${CMAKE_CURRENT_LIST_DIR}/kitti_bin.cpp)
+# HDF5 recordings (Debian's serial libhdf5, found through pkg-config; the C API stays in these files).
+list(APPEND LB_CORE_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/hdf5_util.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hdf5_write.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/hdf5_read.cpp)
+list(APPEND LB_CORE_PRIVATE_LIBS PkgConfig::LB_HDF5)
+# 16-bit PNG range images (simulate --format range) through zlib, which HDF5 needs anyway.
+find_package(ZLIB REQUIRED)
+list(APPEND LB_CORE_SOURCES ${CMAKE_CURRENT_LIST_DIR}/png16.cpp)
+list(APPEND LB_CORE_PRIVATE_LIBS ZLIB::ZLIB)

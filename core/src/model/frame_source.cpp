@@ -6,6 +6,7 @@
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
 #include "lidarbench/io/formats.h"
+#include "lidarbench/io/hdf5.h"
 #include "lidarbench/util/text.h"
 #include "model/source_backends.h"
 
@@ -38,6 +39,7 @@ std::unique_ptr<FrameSource> openSource(const std::string& spec, const SourceOpt
     return std::make_unique<DatasetSource>(spec, options);
   }
   if (detectFormat(spec) == FileFormat::Pcap) return detail::openPcapSource(spec, options);
+  if (detectFormat(spec) == FileFormat::Hdf5) return std::make_unique<Hdf5Source>(spec, options);
   return detail::openFileSource(spec, options);
 }
 

@@ -13,6 +13,7 @@
 #include "sim/generators.h"
 #include "sim/scene_yaml.h"
 #include "sim/sim_text.h"
+#include "sim/trajectory_yaml.h"
 
 namespace lb::sim {
 using detail::q;
@@ -22,8 +23,8 @@ namespace {
 
 // Options every sim: source takes; scenes may not declare them.
 const std::set<std::string>& reservedOptions() {
-  static const std::set<std::string> names = {"seed",    "sensor", "frames", "rate",      "noise",
-                                              "dropout", "rain",   "fog",    "servo_step"};
+  static const std::set<std::string> names = {"seed",    "sensor", "frames", "rate",       "noise",
+                                              "dropout", "rain",   "fog",    "servo_step", "path"};
   return names;
 }
 
@@ -36,11 +37,8 @@ bool validOptionName(const std::string& s) {
   return std::islower(static_cast<unsigned char>(s[0]));
 }
 
-Pose readPose(const detail::SceneReader& r, const YAML::Node& p, bool keyframe = false) {
-  if (keyframe)
-    r.keys(p, {"t", "x", "y", "z", "roll", "pitch", "yaw"});
-  else
-    r.keys(p, {"x", "y", "z", "roll", "pitch", "yaw"});
+Pose readPose(const detail::SceneReader& r, const YAML::Node& p) {
+  r.keys(p, {"x", "y", "z", "roll", "pitch", "yaw"});
   return {r.number(p, "x", 0),    r.number(p, "y", 0),     r.number(p, "z", 0),
           r.number(p, "roll", 0), r.number(p, "pitch", 0), r.number(p, "yaw", 0)};
 }
@@ -100,37 +98,6 @@ std::string builtinText(const std::string& name) {
 }
 
 }  // namespace
-
-Pose Trajectory::at(double t) const {
-  if (!keyframes.empty()) {
-    const double t0 = keyframes.front().time, t1 = keyframes.back().time;
-    if (loop && t1 > t0) t = t0 + std::fmod(std::max(0.0, t - t0), t1 - t0);
-    if (t <= t0) return keyframes.front().pose;
-    if (t >= t1) return keyframes.back().pose;
-    const auto next = std::upper_bound(keyframes.begin(), keyframes.end(), t,
-                                       [](double v, const Keyframe& k) { return v < k.time; });
-    const Keyframe& b = *next;
-    const Keyframe& a = *(next - 1);
-    const double s = b.time > a.time ? (t - a.time) / (b.time - a.time) : 0.0;
-    const auto mix = [s](double u, double v) { return u + s * (v - u); };
-    return {mix(a.pose.x, b.pose.x),       mix(a.pose.y, b.pose.y),         mix(a.pose.z, b.pose.z),
-            mix(a.pose.roll, b.pose.roll), mix(a.pose.pitch, b.pose.pitch), mix(a.pose.yaw, b.pose.yaw)};
-  }
-  const double speed =
-      std::sqrt(velocity[0] * velocity[0] + velocity[1] * velocity[1] + velocity[2] * velocity[2]);
-  if (length > 0 && speed > 0) t = std::fmod(std::max(0.0, t), length / speed);
-  Pose p = start;
-  p.x += velocity[0] * t;
-  p.y += velocity[1] * t;
-  p.z += velocity[2] * t;
-  p.yaw += yawRateDeg * t;
-  return p;
-}
-
-bool Trajectory::isStatic() const {
-  if (!keyframes.empty()) return keyframes.size() == 1;
-  return velocity[0] == 0 && velocity[1] == 0 && velocity[2] == 0 && yawRateDeg == 0;
-}
 
 double Scene::option(const std::string& key) const {
   for (const SceneOption& o : options)
@@ -220,34 +187,8 @@ Scene parseScene(const std::string& text, const std::string& origin, const std::
     scene.sensorModel =
         (std::filesystem::path(baseDir) / scene.sensorModel).string();  // beside the scene file
   if (const YAML::Node pose = r.mapAt(sensor, "pose", false)) scene.trajectory.start = readPose(r, pose);
-  if (const YAML::Node tr_ = r.mapAt(sensor, "trajectory", false)) {
-    r.keys(tr_, {"velocity", "yaw_rate", "length", "keyframes", "loop"});
-    Trajectory& t = scene.trajectory;
-    t.velocity = r.vec3(tr_, "velocity", {0, 0, 0});
-    t.yawRateDeg = r.number(tr_, "yaw_rate", 0);
-    t.length = r.positive(tr_, "length", 0, true);
-    t.loop = yaml::optBool(tr_, "loop", false, r.where(tr_));
-    if (const YAML::Node keys = tr_["keyframes"]) {
-      if (tr_["velocity"] || tr_["yaw_rate"])
-        r.fail(keys,
-               QCoreApplication::translate("lb::Sim", "use either 'keyframes' or 'velocity'/'yaw_rate'"));
-      if (!keys.IsSequence() || keys.size() == 0 || keys.size() > 100000)
-        r.fail(keys, QCoreApplication::translate(
-                         "lb::Sim", "'keyframes' must be a list of {t, x, y, z, roll, pitch, yaw}"));
-      for (const YAML::Node& k : keys) {
-        if (!k.IsMap())
-          r.fail(k, QCoreApplication::translate(
-                        "lb::Sim", "each keyframe must be a map {t, x, y, z, roll, pitch, yaw}"));
-        Trajectory::Keyframe kf;
-        kf.time = r.required(k, "t");
-        kf.pose = readPose(r, k, true);
-        if (!t.keyframes.empty() && kf.time <= t.keyframes.back().time)
-          r.fail(k, QCoreApplication::translate("lb::Sim", "keyframe times must increase"));
-        t.keyframes.push_back(kf);
-      }
-      t.start = t.keyframes.front().pose;
-    }
-  }
+  if (const YAML::Node tr_ = r.mapAt(sensor, "trajectory", false))
+    detail::readTrajectory(r, tr_, scene.trajectory);
 
   detail::SceneBuilder builder(origin);
   if (generator) generator(builder, scene, seed);

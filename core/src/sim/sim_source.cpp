@@ -121,6 +121,8 @@ SimSpec parseSimSpec(const std::string& specText) {
       spec.settings.seed = static_cast<uint64_t>(*v);
     } else if (key == "sensor") {
       spec.sensor = value;
+    } else if (key == "path") {
+      spec.trajectoryFile = value;
     } else if (key == "frames") {
       auto v = parseInt(value);
       if (!v || *v < 1)
@@ -148,6 +150,7 @@ SimSpec parseSimSpec(const std::string& specText) {
 
 std::unique_ptr<Simulator> makeSimulator(const SimSpec& spec) {
   Scene scene = loadScene(spec.scene, spec.sceneOptions, spec.settings.seed);
+  if (!spec.trajectoryFile.empty()) scene.trajectory = loadTrajectoryFile(spec.trajectoryFile, scene);
   SensorModel sensor = loadSensorModel(spec.sensor.empty() ? scene.sensorModel : spec.sensor);
   if (spec.rateHz) sensor.setRate(*spec.rateHz);
   if (spec.servoStepDeg) sensor.setServoStep(*spec.servoStepDeg);

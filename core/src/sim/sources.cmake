@@ -2,6 +2,7 @@
 set(LB_SIM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sensor_model.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trajectory.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_yaml.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_builder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/generators.cpp
@@ -10,7 +11,8 @@ set(LB_SIM_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ray_caster.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sim_source.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/simulated_capture.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/simulated_capture.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/range_images.cpp)
 list(APPEND LB_CORE_SOURCES ${LB_SIM_SOURCES})
 # Rays of a frame are traced in parallel with TBB when it is there (std::thread otherwise).
 if(TARGET TBB::tbb)

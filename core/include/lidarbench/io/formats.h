@@ -12,11 +12,12 @@ namespace lb {
 
 class LasClassMap;
 
-enum class FileFormat { Unknown, Pcd, Ply, Las, Laz, KittiBin, Csv, Pcap };
+// Pcap and Hdf5 hold many frames: sources and recordings, not single-frame files.
+enum class FileFormat { Unknown, Pcd, Ply, Las, Laz, KittiBin, Csv, Pcap, Hdf5 };
 
 std::string formatName(FileFormat f);             // "pcd", "ply", …
 FileFormat formatFromName(const std::string& name);  // throws UsageError for an unknown name
-// By magic bytes first (pcap, LAS, LAZ, PCD, PLY), then by extension.
+// By magic bytes first (pcap, HDF5, LAS, LAZ, PCD, PLY), then by extension.
 FileFormat detectFormat(const std::string& path);
 std::string extensionFor(FileFormat f);           // "pcd", "las", "bin", …
 

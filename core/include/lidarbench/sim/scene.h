@@ -39,8 +39,10 @@ struct SceneGeometry {
   }
 };
 
-// Where the sensor is over time: static, constant velocity (wrapping after `length` metres) or
-// keyframes (linear interpolation, optionally looping).
+// Where the sensor is over time: static, constant velocity (wrapping after `length` metres) or an
+// animated path of keyframes (BLAINDER-style): position linear or Catmull–Rom (C1, tangents from the
+// neighbouring keys and their times), orientation by quaternion slerp along the shortest arc; exact at
+// the keys, clamped before the first and after the last key unless `loop`.
 struct Trajectory {
   Pose start;
   Vec3d velocity{0, 0, 0};  // metres per second, world frame
@@ -50,11 +52,21 @@ struct Trajectory {
     double time = 0;
     Pose pose;
   };
-  std::vector<Keyframe> keyframes;  // when non-empty, replaces start/velocity
+  enum class Interpolation { Linear, CatmullRom };
+  std::vector<Keyframe> keyframes;  // when non-empty, replaces start/velocity (times strictly increasing)
+  Interpolation interpolation = Interpolation::Linear;
   bool loop = false;
   Pose at(double seconds) const;
+  // Orientation at `seconds` as a unit quaternion {w, x, y, z} (rotation sensor → world, the same
+  // roll-pitch-yaw convention as Pose).
+  std::array<double, 4> orientationAt(double seconds) const;
   bool isStatic() const;
 };
+
+// {w, x, y, z} of a roll-pitch-yaw rotation (degrees) and back (roll, yaw in (−180, 180], pitch in
+// [−90, 90]).
+std::array<double, 4> quaternionFromEuler(double rollDeg, double pitchDeg, double yawDeg);
+std::array<double, 3> eulerFromQuaternion(const std::array<double, 4>& q);
 
 // An option a scene accepts in sim:NAME?key=value (numbers only).
 struct SceneOption {
@@ -87,5 +99,8 @@ Scene parseScene(const std::string& yamlText, const std::string& origin, const s
 std::vector<SceneOption> sceneOptions(const std::string& nameOrPath);
 std::vector<std::string> builtinSceneNames();
 bool isBuiltinScene(const std::string& name);
+// A trajectory file {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation: catmull_rom|linear,
+// loop} (numbers may use the scene's $options), for sim:…?path=FILE.yaml on any scene.
+Trajectory loadTrajectoryFile(const std::string& path, const Scene& scene);
 
 }  // namespace lb::sim

@@ -1,6 +1,7 @@
 #pragma once
 // The simulator as a SOURCE: sim:NAME[?key=value&…] or sim:FILE.yaml[?…] (DESIGN section 9).
-// Keys every scene takes: seed, sensor, frames, rate, noise, dropout, rain, fog, servo_step; any other key
+// Keys every scene takes: seed, sensor, frames, rate, noise, dropout, rain, fog, servo_step, path (a
+// trajectory file that replaces the scene's sensor motion, see loadTrajectoryFile); any other key
 // is one of the scene's own options (e.g. sim:crane_yard?tilt=20).
 #include <cstdint>
 #include <map>
@@ -16,6 +17,7 @@ namespace lb::sim {
 struct SimSpec {
   std::string scene;              // built-in name or scene file
   std::string sensor;             // empty = the scene's default
+  std::string trajectoryFile;     // path=FILE.yaml: an animated path replacing the scene's trajectory
   std::optional<int64_t> frames;  // bounded when set
   std::optional<double> rateHz;
   std::optional<double> servoStepDeg;
