@@ -8,3 +8,7 @@ lb_add_qt_test(NAME test_io_formats SOURCES test_formats.cpp LABELS io LIBRARIES
 lb_add_qt_test(NAME test_io_pcl_compat SOURCES test_pcl_compat.cpp LABELS io
                LIBRARIES lb_io_test_util pcl_io pcl_common)
 target_include_directories(test_io_pcl_compat SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+# HDF5 recordings: the test damages files through the HDF5 C API and checks them with h5dump.
+find_program(LB_H5DUMP h5dump REQUIRED)
+lb_add_qt_test(NAME test_io_hdf5 SOURCES test_hdf5.cpp LABELS io LIBRARIES PkgConfig::LB_HDF5)
+target_compile_definitions(test_io_hdf5 PRIVATE LB_H5DUMP="${LB_H5DUMP}")
