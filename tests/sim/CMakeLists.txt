@@ -5,3 +5,7 @@ lb_add_qt_test(NAME test_sim_raycast SOURCES test_sim_raycast.cpp LABELS sim)
 lb_add_qt_test(NAME test_sim_cli SOURCES test_sim_cli.cpp LABELS sim)
 lb_add_qt_test(NAME test_sim_pcap SOURCES test_sim_pcap.cpp LABELS sim)
 lb_add_qt_test(NAME test_sim_path SOURCES test_sim_path.cpp LABELS sim)
+# Range images: the PNGs are decoded by OpenCV, a reader independent of our encoder.
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+lb_add_qt_test(NAME test_sim_range_images SOURCES test_range_images.cpp LABELS sim LIBRARIES opencv_imgcodecs)
+target_include_directories(test_sim_range_images SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -29,16 +29,25 @@ std::pair<int, int> rangeImageSize(const SensorModel& s) {
             .arg(q(s.name), q(s.pattern))
             .toStdString());
   const int columns = static_cast<int>(s.columnsPerFrame());
-  if (s.kind == ScanKind::Spinning) return {columns, static_cast<int>(s.lasers.size())};
+  if (s.kind == ScanKind::Spinning) {
+    // Velodyne frames hold whole data blocks (the decoder splits between blocks), so a rotation has up
+    // to ceil(sequences per rotation / sequences per block) blocks.
+    const int perBlock = s.isVelodyne() ? std::max(1, s.firingsPerBlock) : 1;
+    const double sequences = 1.0 / (s.rateHz * s.sequenceUs * 1e-6);
+    const int width =
+        s.isVelodyne() ? static_cast<int>(std::ceil(sequences / perBlock - 1e-9)) * perBlock : columns;
+    return {width, static_cast<int>(s.lasers.size())};
+  }
   return {static_cast<int>(s.raysPerFrame() / std::max(1, columns)), columns};
 }
 
 std::pair<int, int> rangeImagePixel(const SensorModel& s, const Scan& scan, size_t c, int k) {
   const auto [width, height] = rangeImageSize(s);
   if (s.kind == ScanKind::Spinning) {
+    // Column = firing sequence within the rotation: frames start at the 0° cut, so column × the azimuth
+    // step is the azimuth (quantised packet azimuths would make azimuth bins collide).
     const uint16_t ring = s.lasers[static_cast<size_t>(k)].ring;
-    const int column = static_cast<int>(std::floor(scan.columnAzimuthDeg[c] * width / 360.0)) % width;
-    return {height - 1 - ring, column};
+    return {height - 1 - ring, std::min(static_cast<int>(c), width - 1)};
   }
   // Servo steps tilt upwards and MEMS rows rise with the column index; beams sweep to the left (MEMS
   // raster rows alternate direction), so the image is mirrored to read as the sensor looks.
@@ -80,7 +89,9 @@ std::string layoutYaml(const SensorModel& s, const RangeImage& img, int64_t fram
                      : s.kind == ScanKind::Servo2D ? "servo steps, row 0 = highest tilt"
                                                    : "raster rows, row 0 = top";
   std::string columns = s.kind == ScanKind::Spinning
-                            ? "azimuth steps: floor(azimuth_deg * width / 360), clockwise from x (forward)"
+                            ? "azimuth steps: firing sequence within the rotation from the 0 deg cut, "
+                              "clockwise from x (forward); azimuth ~ column * " +
+                                  formatFixed(s.azimuthStepDeg(), 4) + " deg; unused columns are 0"
                             : "beams of a scan line, left to right as seen from the sensor";
   return "# Range images written by lidarbench-cli simulate --format range (16-bit grayscale PNG)\n"
          "sensor: " +

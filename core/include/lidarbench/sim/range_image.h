@@ -1,8 +1,9 @@
 #pragma once
 // Range images of simulated frames, as BLAINDER's depth images: one pixel per ray, rows = lasers
 // (servo planes, raster rows), row 0 = the highest; columns = azimuth steps left to right as the sensor
-// sees them (spinning: column = floor(azimuth of the firing sequence × width / 360), width = firing
-// sequences per rotation; servo and MEMS: the beams of a fan / row). 16-bit values:
+// sees them (spinning: column = firing sequence within the rotation, which starts at the 0° cut, so
+// azimuth ≈ column × the azimuth step (+ less than one data block); width = the most sequences a rotation holds, whole Velodyne data
+// blocks; servo and MEMS: the beams of a fan / row). 16-bit values:
 //   range      round(range / rangeScale), 0 = no return; range along the beam from the laser (metres)
 //   intensity  round(intensity × 256), intensity 0–255 as in the frame
 //   label      class id;  instance  instance id (0 = none)
