@@ -72,7 +72,7 @@ bool readColumn(hid_t group, const Column& c, hid_t memType, std::optional<hsize
             .toStdString());
   length = dims[0];
   out.resize(static_cast<size_t>(dims[0]));
-  if (dims[0] > 0 && H5Dread(set.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+  if (dims[0] > 0 && H5Dread(set.get(), memType, H5S_ALL, H5S_ALL, transferProperties(), out.data()) < 0)
     throw std::runtime_error(QCoreApplication::translate("lb::Hdf5", "cannot read dataset '%1' (%2)")
                                  .arg(QLatin1String(c.name), q(lastError()))
                                  .toStdString());
@@ -112,7 +112,7 @@ std::vector<Object> readObjects(hid_t group) {
   if (m > 10000000) throw std::runtime_error(tr("dataset 'objects' is too long"));
   std::vector<ObjectRecord> records(static_cast<size_t>(m));
   Id mem = objectType(false);
-  if (m > 0 && H5Dread(set.get(), mem.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, records.data()) < 0)
+  if (m > 0 && H5Dread(set.get(), mem.get(), H5S_ALL, H5S_ALL, transferProperties(), records.data()) < 0)
     throw std::runtime_error(tr("cannot read dataset 'objects'"));
   for (const ObjectRecord& r : records) {
     Object o;

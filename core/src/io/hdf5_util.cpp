@@ -61,6 +61,19 @@ hid_t checked(hid_t id, const std::string& what) {
 
 }  // namespace
 
+// HDF5 1.10 callocs (and so zeroes) a 1 MB conversion and background buffer on every H5Dwrite unless
+// the transfer properties bring their own; that zeroing cost more than writing the data. The buffers
+// are only touched under lock().
+hid_t transferProperties() {
+  static std::vector<uint8_t> conversion(1 << 20), background(1 << 20);
+  static const hid_t props = [] {
+    const hid_t p = H5Pcreate(H5P_DATASET_XFER);
+    if (p >= 0) H5Pset_buffer(p, conversion.size(), conversion.data(), background.data());
+    return p;
+  }();
+  return props >= 0 ? props : H5P_DEFAULT;
+}
+
 std::string typeName(hid_t type) {
   switch (H5Tget_class(type)) {
     case H5T_INTEGER:
@@ -92,6 +105,7 @@ void writeDataset(hid_t parent, const char* name, hid_t type, const void* data, 
   if (count > 0 && chunk > 0) {
     const hsize_t dims = std::min<hsize_t>(count, chunk);
     check(H5Pset_chunk(props.get(), 1, &dims), what);
+    check(H5Pset_fill_time(props.get(), H5D_FILL_TIME_NEVER), what);  // every value is written anyway
     if (deflateLevel > 0) {
       check(H5Pset_shuffle(props.get()), what);  // byte planes first: floats compress much better
       check(H5Pset_deflate(props.get(), static_cast<unsigned>(deflateLevel)), what);
@@ -99,7 +113,7 @@ void writeDataset(hid_t parent, const char* name, hid_t type, const void* data, 
   }
   Id set = datasetId(
       checked(H5Dcreate2(parent, name, type, space.get(), H5P_DEFAULT, props.get(), H5P_DEFAULT), what));
-  if (count > 0) check(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
+  if (count > 0) check(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, transferProperties(), data), what);
 }
 
 void writeAttribute(hid_t object, const char* name, hid_t type, const void* data, hsize_t count) {

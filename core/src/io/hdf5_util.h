@@ -56,6 +56,10 @@ inline Id propertyId(hid_t id) {
   return Id(id, H5Pclose);
 }
 
+// Transfer properties for H5Dwrite/H5Dread with conversion buffers of our own (HDF5 1.10 would calloc
+// and zero 2 MB per call otherwise). Use under lock().
+hid_t transferProperties();
+
 // "float32", "uint16", "compound", … of a stored type (for messages).
 std::string typeName(hid_t type);
 // True when `type` is an integer/float of exactly this class, size and signedness as `expected`.

@@ -181,8 +181,8 @@ void Hdf5Writer::writeFrame(const Frame& f, const FrameLabels* truth, const std:
       Id space = spaceId(H5Screate_simple(1, &m, nullptr));
       Id set = datasetId(
           H5Dcreate2(id, "objects", fileType.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-      if (!set.valid() ||
-          (m > 0 && H5Dwrite(set.get(), memType.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, records.data()) < 0))
+      if (!set.valid() || (m > 0 && H5Dwrite(set.get(), memType.get(), H5S_ALL, H5S_ALL, transferProperties(),
+                                             records.data()) < 0))
         throw std::runtime_error(
             QCoreApplication::translate("lb::Hdf5", "cannot write dataset 'objects' (%1)")
                 .arg(q(lastError()))
