@@ -92,7 +92,7 @@ class TestRangeImages : public QObject {
                     scan.columnAzimuthDeg[c] - scan.columnAzimuthDeg[0] - c * sim->sensor().azimuthStepDeg(),
                     360.0)) < 0.02);
         QVERIFY(scan.columnAzimuthDeg[0] < 0.4);  // the rotation starts within one data block of 0°
-        QCOMPARE(rangeImagePixel(sim->sensor(), scan, c, k), (std::pair<int, int>{row, col}));
+        QCOMPARE(rangeImagePixel(sim->sensor(), c, k), (std::pair<int, int>{row, col}));
         const double distance =
             std::sqrt(double(frame.x[point]) * frame.x[point] + double(frame.y[point]) * frame.y[point] +
                       double(frame.z[point]) * frame.z[point]);

@@ -41,7 +41,7 @@ std::pair<int, int> rangeImageSize(const SensorModel& s) {
   return {static_cast<int>(s.raysPerFrame() / std::max(1, columns)), columns};
 }
 
-std::pair<int, int> rangeImagePixel(const SensorModel& s, const Scan& scan, size_t c, int k) {
+std::pair<int, int> rangeImagePixel(const SensorModel& s, size_t c, int k) {
   const auto [width, height] = rangeImageSize(s);
   if (s.kind == ScanKind::Spinning) {
     // Column = firing sequence within the rotation: frames start at the 0° cut, so column × the azimuth
@@ -69,7 +69,7 @@ RangeImage rangeImageOf(const SensorModel& s, const Scan& scan) {
     for (int k = 0; k < scan.raysPerColumn; ++k) {
       const size_t i = c * static_cast<size_t>(scan.raysPerColumn) + static_cast<size_t>(k);
       if (!(scan.range[i] > 0)) continue;
-      const auto [row, column] = rangeImagePixel(s, scan, c, k);
+      const auto [row, column] = rangeImagePixel(s, c, k);
       const size_t p = img.pixel(row, column);
       const double counts = std::clamp(std::round(scan.range[i] / img.rangeScale), 1.0, 65535.0);
       if (img.range[p] != 0 && img.range[p] <= counts) continue;  // two rays in one pixel: the nearer

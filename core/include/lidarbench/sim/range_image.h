@@ -2,8 +2,8 @@
 // Range images of simulated frames, as BLAINDER's depth images: one pixel per ray, rows = lasers
 // (servo planes, raster rows), row 0 = the highest; columns = azimuth steps left to right as the sensor
 // sees them (spinning: column = firing sequence within the rotation, which starts at the 0° cut, so
-// azimuth ≈ column × the azimuth step (+ less than one data block); width = the most sequences a rotation holds, whole Velodyne data
-// blocks; servo and MEMS: the beams of a fan / row). 16-bit values:
+// azimuth ≈ column × the azimuth step (+ less than one data block); width = the most sequences a rotation
+// holds, whole Velodyne data blocks; servo and MEMS: the beams of a fan / row). 16-bit values:
 //   range      round(range / rangeScale), 0 = no return; range along the beam from the laser (metres)
 //   intensity  round(intensity × 256), intensity 0–255 as in the frame
 //   label      class id;  instance  instance id (0 = none)
@@ -28,8 +28,8 @@ struct RangeImage {
 double rangeScaleFor(const SensorModel& sensor);
 // Image size for the sensor: {width, height}. lb::UsageError for patterns without a grid (lissajous).
 std::pair<int, int> rangeImageSize(const SensorModel& sensor);
-// Row and column of ray `ray` of column `column` of a scan.
-std::pair<int, int> rangeImagePixel(const SensorModel& sensor, const Scan& scan, size_t column, int ray);
+// Row and column of ray `ray` of scan column `column` (firing sequence, servo step, raster row).
+std::pair<int, int> rangeImagePixel(const SensorModel& sensor, size_t column, int ray);
 RangeImage rangeImageOf(const SensorModel& sensor, const Scan& scan);
 
 // Writes ROOT/range|intensity|label|instance/frame_NNNNNN.png (16-bit grayscale), ROOT/range_images.yaml
