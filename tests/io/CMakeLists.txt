@@ -13,3 +13,7 @@ lb_add_qt_test(NAME test_io_data_integrity SOURCES test_data_integrity.cpp LABEL
 # ROS 2 bags: CDR, message types, rosbag2 sqlite3 and MCAP files built by hand, bad input.
 lb_add_qt_test(NAME test_io_bags SOURCES test_bags.cpp LABELS io LIBRARIES PkgConfig::LB_SQLITE3 PkgConfig::LB_ZSTD PkgConfig::LB_LZ4)
 target_include_directories(test_io_bags PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+# HDF5 recordings: the test damages files through the HDF5 C API and checks them with h5dump.
+find_program(LB_H5DUMP h5dump REQUIRED)
+lb_add_qt_test(NAME test_io_hdf5 SOURCES test_hdf5.cpp LABELS io LIBRARIES PkgConfig::LB_HDF5)
+target_compile_definitions(test_io_hdf5 PRIVATE LB_H5DUMP="${LB_H5DUMP}")
