@@ -12,6 +12,9 @@ foreach(size 16 32 48 64 128 256)
   install(FILES "${PROJECT_SOURCE_DIR}/resources/icons/lidarbench-${size}.png"
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/${size}x${size}/apps RENAME lidarbench.png COMPONENT runtime)
 endforeach()
+# Slurm job scripts for sharded eval/run/sweep (README "Sharding, merge and Slurm").
+install(PROGRAMS slurm/submit.sh slurm/eval.sbatch slurm/run.sbatch slurm/sweep.sbatch slurm/merge.sbatch
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/lidarbench/slurm COMPONENT runtime)
 install(FILES man/lidarbench.1 man/lidarbench-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
