@@ -77,6 +77,8 @@ void TimingPanel::update(const TimingStats& stats, const Result* last, const Pip
   QFont bold = table_->font();
   bold.setBold(true);
   for (int c = 0; c < 6; ++c) table_->item(t, c)->setFont(bold);
+  table_->item(t, 0)->setToolTip(
+      tr("Wall time of the whole algorithm call; \"Other\" is the part outside the named stages."));
   summary_->setText(tr("%1 frames timed · %2 read · %3 dropped (processing slower than the source)")
                         .arg(stats.frames())
                         .arg(pipeline.read)

@@ -1,5 +1,6 @@
 #pragma once
-// Timing panel: per-stage time of the last frame and the session's min / max / mean / std, the total,
+// Timing panel: per-stage time of the last frame and the session's min / max / mean / std (the "other" row
+// is the time outside the named stages), the total (the whole call's wall time),
 // and the frames dropped because processing was slower than the source.
 #include <QWidget>
 
