@@ -211,6 +211,14 @@ class TestShardCli : public QObject {
         0);
     expectError({parts[0], evalPart, parts[2]}, "is a part of 'run' but");
     expectError({parts[0], tmp_.path(), parts[2]}, "not a part directory");
+    // A damaged part: one clear message naming the file, no crash, no output.
+    const QString damaged = path("refuse_damaged");
+    QCOMPARE(cli(args + QStringList{"--shard", "1/3", "--out", damaged}).exitCode, 0);
+    QFile state(damaged + "/part_state.json");
+    QVERIFY(state.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    state.write("{\"timing\": [1, 2");
+    state.close();
+    expectError({parts[0], damaged, parts[2]}, "part_state.json: not a JSON object");
 #if !__has_include("lidarbench/tune/sweep_merge.h")
     const QString sweep = path("refuse_sweep");
     QVERIFY(QDir().mkpath(sweep));
