@@ -132,7 +132,7 @@ void SourcePanel::openFiles() {
   const QStringList files =
       QFileDialog::getOpenFileNames(this, tr("Open point clouds"), QString(),
                                     tr("Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin "
-                                       "*.pcap *.yaml *.yml);;All files (*)"));
+                                       "*.pcap *.h5 *.yaml *.yml);;All files (*)"));
   if (files.isEmpty()) return;
   // Several files are opened as the first one (a folder of frames is a dataset root).
   request(files.first());
