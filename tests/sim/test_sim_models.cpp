@@ -160,7 +160,8 @@ class TestSimModels : public QObject {
   }
 
   void everySceneBuildsAndSeedsVary() {
-    const std::vector<std::string> expected = {"conveyor", "crane_yard", "powerline", "room"};
+    const std::vector<std::string> expected = {"calibration_field", "conveyor", "crane_yard", "powerline",
+                                               "room"};
     QCOMPARE(builtinSceneNames(), expected);
     for (const std::string& name : expected) {
       const Scene a = loadScene(name, {}, 1), b = loadScene(name, {}, 1);

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "lidarbench/atomic_file.h"
+#include "lidarbench/class_table.h"
 #include "lidarbench/dataset.h"
 #include "lidarbench/sim/scene.h"
 #include "lidarbench/sim/sim_source.h"
@@ -192,6 +193,51 @@ class TestSimPath : public QObject {
     // cast from the frame-start pose only.
     QVERIFY(!t.isStatic());
     QVERIFY(sim->poseAt(sim->frameStartTime(1) + 0.05).x > sim->poseAt(sim->frameStartTime(1)).x);
+  }
+
+  // calibration_field: the sensor sits on the platform with a boresight error. poses.csv (the INS) holds
+  // the platform; georeferencing the points with platform ∘ boresight puts the ground at z = 0, with the
+  // platform pose alone it tilts by the boresight angles.
+  void boresightSeparatesSensorFromPlatform() {
+    auto sim = makeSimulator(parseSimSpec("sim:calibration_field?noise=0"));
+    const Pose bore = sim->scene().boresight;
+    QCOMPARE(bore, (Pose{0.12, -0.07, 0.05, 1.2, -0.8, 1.5}));
+    QCOMPARE(sim->poseAt(0), (Pose{-20, 0, 1.9, 0, 0, 0}));  // the platform, as poses.csv records it
+    FrameLabels truth;
+    const Frame f = sim->frame(3, &truth);
+    const auto rotate = [](const Pose& p, const std::array<double, 3>& v) {
+      const auto q = quaternionFromEuler(p.roll, p.pitch, p.yaw);
+      // v' = q v q*, expanded.
+      const double w = q[0], x = q[1], y = q[2], z = q[3];
+      return std::array<double, 3>{
+          (1 - 2 * (y * y + z * z)) * v[0] + 2 * (x * y - w * z) * v[1] + 2 * (x * z + w * y) * v[2],
+          2 * (x * y + w * z) * v[0] + (1 - 2 * (x * x + z * z)) * v[1] + 2 * (y * z - w * x) * v[2],
+          2 * (x * z - w * y) * v[0] + 2 * (y * z + w * x) * v[1] + (1 - 2 * (x * x + y * y)) * v[2]};
+    };
+    double worstWith = 0, worstWithout = 0;
+    int ground = 0;
+    for (size_t i = 0; i < f.size(); ++i) {
+      if (labelClass(truth.points[i]) != kGround) continue;
+      const double distance = std::hypot(f.x[i], f.y[i]);
+      if (distance < 8 || distance > 12) continue;
+      const Pose platform = sim->poseAt(f.timestamp + f.timeOffset[i]);  // rolling shutter
+      const std::array<double, 3> p{f.x[i], f.y[i], f.z[i]};
+      const auto inPlatform = rotate(bore, p);
+      const double zWith =
+          rotate(platform, {inPlatform[0] + bore.x, inPlatform[1] + bore.y, inPlatform[2] + bore.z})[2] +
+          platform.z;
+      const double zWithout = rotate(platform, p)[2] + platform.z;
+      worstWith = std::max(worstWith, std::abs(zWith));
+      worstWithout = std::max(worstWithout, std::abs(zWithout));
+      ++ground;
+    }
+    QVERIFY(ground > 500);
+    QVERIFY2(worstWith < 0.005, qPrintable(QString::number(worstWith)));       // range quantisation only
+    QVERIFY2(worstWithout > 0.15, qPrintable(QString::number(worstWithout)));  // ≈ 10 m · sin(1.2°) + 5 cm
+    // Without the options' error the sensor is the platform again.
+    auto exact = makeSimulator(
+        parseSimSpec("sim:calibration_field?bore_roll=0&bore_pitch=0&bore_yaw=0&bore_x=0&bore_y=0&bore_z=0"));
+    QCOMPARE(exact->scene().boresight, Pose{});
   }
 };
 

@@ -177,7 +177,7 @@ Scene parseScene(const std::string& text, const std::string& origin, const std::
   const detail::SceneReader r(origin, values);
 
   const YAML::Node sensor = r.mapAt(root, "sensor", true);
-  r.keys(sensor, {"model", "pose", "trajectory"});
+  r.keys(sensor, {"model", "pose", "trajectory", "boresight"});
   scene.sensorModel = r.text(sensor, "model", "");
   if (scene.sensorModel.empty())
     r.fail(sensor,
@@ -187,6 +187,7 @@ Scene parseScene(const std::string& text, const std::string& origin, const std::
     scene.sensorModel =
         (std::filesystem::path(baseDir) / scene.sensorModel).string();  // beside the scene file
   if (const YAML::Node pose = r.mapAt(sensor, "pose", false)) scene.trajectory.start = readPose(r, pose);
+  if (const YAML::Node bore = r.mapAt(sensor, "boresight", false)) scene.boresight = readPose(r, bore);
   if (const YAML::Node tr_ = r.mapAt(sensor, "trajectory", false))
     detail::readTrajectory(r, tr_, scene.trajectory);
 

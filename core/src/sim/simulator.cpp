@@ -64,6 +64,17 @@ Mat matrixOf(const Pose& p) {
   return m;
 }
 
+// a ∘ b: b's frame expressed through a (platform pose ∘ boresight = sensor pose).
+Mat compose(const Mat& a, const Mat& b) {
+  Mat m;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      m.r[3 * i + j] = a.r[3 * i] * b.r[j] + a.r[3 * i + 1] * b.r[3 + j] + a.r[3 * i + 2] * b.r[6 + j];
+    m.t[i] = a.r[3 * i] * b.t[0] + a.r[3 * i + 1] * b.t[1] + a.r[3 * i + 2] * b.t[2] + a.t[i];
+  }
+  return m;
+}
+
 }  // namespace
 
 size_t Scan::returns() const {
@@ -76,7 +87,8 @@ struct Simulator::Impl {
   SimulationSettings settings;
   std::unique_ptr<detail::RayCaster> caster;
   std::unique_ptr<detail::ScanPattern> pattern;
-  Mat staticPose;
+  Mat staticPose, boresight;
+  Mat sensorPose(double t) const { return compose(matrixOf(scene.trajectory.at(t)), boresight); }
 };
 
 Simulator::Simulator(Scene scene, SensorModel sensor, SimulationSettings settings)
@@ -91,7 +103,8 @@ Simulator::Simulator(Scene scene, SensorModel sensor, SimulationSettings setting
             .toStdString());
   impl_->caster = std::make_unique<detail::RayCaster>(impl_->scene.geometry);
   impl_->pattern = std::make_unique<detail::ScanPattern>(impl_->sensor);
-  impl_->staticPose = matrixOf(impl_->scene.trajectory.at(0));
+  impl_->boresight = matrixOf(impl_->scene.boresight);
+  impl_->staticPose = impl_->sensorPose(0);
 }
 
 Simulator::~Simulator() = default;
@@ -160,7 +173,7 @@ Scan Simulator::scan(int64_t index) const {
   const float maxRange = static_cast<float>(sensor.maxRange);
 
   parallelColumns(cols.sequence.size(), [&](size_t c) {
-    const Mat pose = moving ? matrixOf(m.scene.trajectory.at(cols.time[c])) : m.staticPose;
+    const Mat pose = moving ? m.sensorPose(cols.time[c]) : m.staticPose;
     for (int k = 0; k < per; ++k) {
       const size_t i = c * static_cast<size_t>(per) + static_cast<size_t>(k);
       detail::RayTemplate ray;

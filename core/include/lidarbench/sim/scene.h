@@ -81,7 +81,11 @@ struct Scene {
   std::string generator;                  // "" when the scene has only primitives
   std::vector<SceneOption> options;       // resolved values
   std::string sensorModel;                // default sensor of the scene
-  Trajectory trajectory;
+  Trajectory trajectory;                  // the platform (navigation system, INS) over time
+  // The sensor relative to the platform (lever arm x, y, z in metres and mounting rotation in degrees, in
+  // the platform frame): rays are cast from trajectory.at(t) ∘ boresight, while poses.csv and sensor()
+  // report the platform, as an INS would. Identity by default (sensor = platform).
+  Pose boresight;
   bool worldCoordinates = false;  // frames in world coordinates (else sensor frame)
   Vec3d worldOrigin{0, 0, 0};     // frame origin for world coordinates (e.g. UTM offset)
   SceneGeometry geometry;

@@ -58,7 +58,7 @@ class Simulator {
   const SimulationSettings& settings() const;
   double frameRate() const;                    // frames per second
   double frameStartTime(int64_t index) const;  // seconds
-  Pose poseAt(double seconds) const;           // sensor in the world
+  Pose poseAt(double seconds) const;           // the platform (= the sensor without a boresight) in the world
   SensorSetup setup() const;                   // model, pose of frame 0, ring elevations
 
   // Thread-safe and deterministic for (seed, index).
