@@ -19,6 +19,7 @@ find_package(Threads REQUIRED)
 # HDF5: the serial build by name (Debian's plain "hdf5" pkg-config alternative may point at the MPI one).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LB_HDF5 REQUIRED IMPORTED_TARGET hdf5-serial)
+find_package(ZLIB REQUIRED)  # core's 16-bit PNG encoder (range images)
 
 find_path(PCAP_INCLUDE_DIR pcap/pcap.h REQUIRED)
 find_library(PCAP_LIBRARY pcap REQUIRED)

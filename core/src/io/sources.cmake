@@ -17,6 +17,5 @@ list(APPEND LB_CORE_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/hdf5_read.cpp)
 list(APPEND LB_CORE_PRIVATE_LIBS PkgConfig::LB_HDF5)
 # 16-bit PNG range images (simulate --format range) through zlib, which HDF5 needs anyway.
-find_package(ZLIB REQUIRED)
 list(APPEND LB_CORE_SOURCES ${CMAKE_CURRENT_LIST_DIR}/png16.cpp)
 list(APPEND LB_CORE_PRIVATE_LIBS ZLIB::ZLIB)
