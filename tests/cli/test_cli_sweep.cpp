@@ -181,7 +181,8 @@ class TestCliSweep : public QObject {
       p.waitForFinished(20);
     }
     p.waitForFinished(-1);
-    if (killed) {
+    QVERIFY2(killed, "the sweep ended before three of its 32 combinations were recorded");
+    {
       QVERIFY2(!QFile::exists(out + QStringLiteral("/results.json")),
                "a killed sweep left a complete output");
       QVERIFY(QDir(work).exists());
@@ -231,6 +232,48 @@ class TestCliSweep : public QObject {
       tune::mergeSweepParts({whole.toStdString()}, tmp.filePath(QStringLiteral("m4")).toStdString());
     });
     QVERIFY2(notPart.contains(QStringLiteral("no part.json")), qPrintable(notPart));
+  }
+
+  void refineAndSplit() {
+    QTemporaryDir tmp;
+    // refine: the grid's 4 rows, then coordinate descent adds rows; the best never gets worse.
+    const QString out = tmp.filePath(QStringLiteral("refine"));
+    const test::ProcessResult r = test::runCli(
+        sweepArgs(out, {QStringLiteral("--search"), QStringLiteral("refine"), QStringLiteral("--split"),
+                        QStringLiteral("0.67"), QStringLiteral("--top"), QStringLiteral("2")}));
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject results = readJson(out + QStringLiteral("/results.json"));
+    const QJsonArray rows = results.value(QStringLiteral("rows")).toArray();
+    QVERIFY(rows.size() > 4);
+    double gridBest = 0;
+    int validated = 0;
+    for (const QJsonValue& v : rows) {
+      const QJsonObject row = v.toObject();
+      if (row.value(QStringLiteral("combination")).toInt() < 4)
+        gridBest = std::max(gridBest, row.value(QStringLiteral("objective")).toDouble());
+      QCOMPARE(row.value(QStringLiteral("frames")).toInt(), 2);  // floor(0.67 * 3) frames train
+      if (row.value(QStringLiteral("validation")).isObject()) {
+        ++validated;
+        QCOMPARE(row.value(QStringLiteral("validation")).toObject().value(QStringLiteral("frames")).toInt(),
+                 1);
+      }
+    }
+    QCOMPARE(validated, 2);
+    QVERIFY(results.value(QStringLiteral("best")).toObject().value(QStringLiteral("objective")).toDouble() >=
+            gridBest);
+    QVERIFY(r.out.contains(QStringLiteral("Train vs validation")));
+
+    // Options that cannot go together are refused before anything runs.
+    const test::ProcessResult shardRefine = test::runCli(
+        sweepArgs(tmp.filePath(QStringLiteral("x")), {QStringLiteral("--search"), QStringLiteral("refine"),
+                                                      QStringLiteral("--shard"), QStringLiteral("0/2")}));
+    QCOMPARE(shardRefine.exitCode, 2);
+    QVERIFY2(shardRefine.err.contains(QStringLiteral("not supported with --search refine")),
+             qPrintable(shardRefine.err));
+    const test::ProcessResult badShard = test::runCli(
+        sweepArgs(tmp.filePath(QStringLiteral("x")), {QStringLiteral("--shard"), QStringLiteral("3/3")}));
+    QCOMPARE(badShard.exitCode, 2);
+    QVERIFY(!QFile::exists(tmp.filePath(QStringLiteral("x"))));
   }
 
   void stageReuseChangesNothingButTime() {

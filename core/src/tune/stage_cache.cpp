@@ -1,5 +1,6 @@
 #include "lidarbench/tune/stage_cache.h"
 
+#include <deque>
 #include <future>
 #include <map>
 
@@ -20,10 +21,13 @@ struct StageCache::Impl {
   std::map<std::string, std::vector<std::string>> reads;  // stage id -> keys (declared stages only)
   mutable std::mutex mutex;
   std::map<std::string, std::shared_ptr<Entry>> entries;
+  std::deque<std::string> order;  // insertion order, for the bound
+  size_t maxEntries = 0;
   int64_t hits = 0, misses = 0;
 };
 
-StageCache::StageCache(const PluginInfo& plugin) : d_(std::make_unique<Impl>()) {
+StageCache::StageCache(const PluginInfo& plugin, size_t maxEntries) : d_(std::make_unique<Impl>()) {
+  d_->maxEntries = maxEntries;
   for (const StageInfo& s : plugin.stages)
     if (s.declaresReads) d_->reads[s.id] = s.reads;
 }
@@ -77,6 +81,12 @@ std::shared_ptr<const void> StageCache::reuseErased(
       slot->value = promise.get_future().share();
       owner = true;
       ++d_->misses;
+      d_->order.push_back(full);
+      // Users of a dropped entry keep it alive through their shared_ptr.
+      while (d_->maxEntries && d_->order.size() > d_->maxEntries) {
+        d_->entries.erase(d_->order.front());
+        d_->order.pop_front();
+      }
     } else {
       ++d_->hits;
     }
@@ -103,7 +113,9 @@ std::shared_ptr<const void> StageCache::reuseErased(
   } catch (...) {
     {
       std::lock_guard lock(d_->mutex);
-      d_->entries.erase(full);  // a later request computes again (e.g. after a cancelled run)
+      if (auto it = d_->entries.find(full); it != d_->entries.end() && it->second == entry)
+        d_->entries.erase(it);
+      // a later request computes again (e.g. after a cancelled run)
     }
     promise.set_exception(std::current_exception());
     throw;
@@ -123,6 +135,7 @@ int64_t StageCache::misses() const {
 void StageCache::clear() {
   std::lock_guard lock(d_->mutex);
   d_->entries.clear();
+  d_->order.clear();
 }
 
 }  // namespace lb

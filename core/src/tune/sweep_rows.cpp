@@ -1,6 +1,7 @@
 // Text records of finished rows and of the sweep itself (work area, shard parts): line based, doubles in
 // their shortest exact form, so a resumed or merged sweep reads back exactly what was computed.
 #include <QCoreApplication>
+#include <algorithm>
 #include <sstream>
 
 #include "lidarbench/error.h"
@@ -173,6 +174,11 @@ SweepSpec specFromText(const std::string& text, const std::string& origin, const
     if (!v) bad(origin, line);
     return *v;
   };
+  const auto count = [&](const std::string& w) {
+    auto v = parseInt(w);
+    if (!v || *v < 1) bad(origin, line);
+    return *v;
+  };
   while (std::getline(in, line)) {
     const std::vector<std::string> w = words(line);
     if (w.empty()) continue;
@@ -212,7 +218,7 @@ SweepSpec specFromText(const std::string& text, const std::string& origin, const
     } else if (k == "max_ms" && w.size() == 2) {
       spec.maxMs = real(w[1]);
     } else if (k == "frames" && w.size() == 2) {
-      spec.frames = static_cast<int64_t>(real(w[1]));
+      spec.frames = count(w[1]);
     } else if (k == "roi") {
       spec.roi.push_back(rest(4));
     } else if (k == "channel_segment" && w.size() == 3) {
@@ -224,7 +230,7 @@ SweepSpec specFromText(const std::string& text, const std::string& origin, const
     } else if (k == "split" && w.size() == 2) {
       spec.split = real(w[1]);
     } else if (k == "validate_top" && w.size() == 2) {
-      spec.validateTop = static_cast<int>(real(w[1]));
+      spec.validateTop = static_cast<int>(std::min<int64_t>(count(w[1]), 1000000));
     } else if (k == "decoder" && w.size() == 6) {
       spec.sourceOptions.model = w[1] == "auto" ? std::string() : w[1];
       spec.sourceOptions.returnMode = w[2];

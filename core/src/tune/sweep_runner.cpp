@@ -330,7 +330,10 @@ SweepOutcome SweepRunner::run(const ProgressCallback& progress, const std::atomi
                               const std::string& workDir) {
   Impl& d = *d_;
   if (!d.train) loadFrames();
-  d.cache = d.spec.stageReuse ? std::make_unique<StageCache>(d.info) : nullptr;
+  // Bounded: a few outputs per frame (reuse works best when the keys of cached stages vary slowest).
+  const size_t frameCount = d.train->frames.size() + (d.validation ? d.validation->frames.size() : 0);
+  d.cache = d.spec.stageReuse ? std::make_unique<StageCache>(d.info, std::max<size_t>(64, 4 * frameCount))
+                              : nullptr;
   const std::string fingerprintText = fingerprint();
   if (!workDir.empty()) {
     makeDirectories(workDir);
@@ -428,7 +431,7 @@ SweepOutcome SweepRunner::run(const ProgressCallback& progress, const std::atomi
         std::vector<std::pair<int64_t, std::vector<ParameterValue>>> candidates;
         const double x = isInt ? double(std::get<int64_t>(current[k])) : std::get<double>(current[k]);
         for (double dx : {-steps[k], steps[k]}) {
-          const double y = x + dx;
+          const double y = isInt ? x + dx : std::round((x + dx) * 1e9) / 1e9;  // no binary noise in values
           if (y < ps.min || y > ps.max) continue;
           std::vector<ParameterValue> c = current;
           c[k] = isInt ? ParameterValue(static_cast<int64_t>(std::llround(y))) : ParameterValue(y);

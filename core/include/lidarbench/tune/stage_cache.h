@@ -20,7 +20,8 @@ namespace lb {
 
 class StageCache {
  public:
-  explicit StageCache(const PluginInfo& plugin);
+  // `maxEntries` > 0 bounds the memory: beyond it the oldest entries are dropped (computed again if asked).
+  explicit StageCache(const PluginInfo& plugin, size_t maxEntries = 0);
   ~StageCache();
 
   // The cache key of `stageIds` (a stage and the earlier ones it depends on) for `values`: the values of
