@@ -21,3 +21,6 @@ lb_add_qt_test(NAME test_plugins_idler_units LABELS plugins LIBRARIES Eigen3::Ei
 target_include_directories(test_plugins_idler_units PRIVATE "${IDLER_DIR}")
 lb_add_qt_test(NAME test_plugins_idler_sim SOURCES test_plugins_idler_sim.cpp LABELS plugins)
 add_dependencies(test_plugins_idler_sim lbplugin_idler_density)
+# idler.density through a sweep's StageCache: identical results, CA computed once per frame and CA key set.
+lb_add_qt_test(NAME test_plugins_idler_reuse SOURCES test_plugins_idler_reuse.cpp LABELS plugins eval)
+add_dependencies(test_plugins_idler_reuse lbplugin_idler_density)
