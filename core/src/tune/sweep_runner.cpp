@@ -125,8 +125,23 @@ struct SweepRunner::Impl {
   std::mutex progressMutex;
   int64_t done = 0, total = 0;
 
+  using Todo = std::vector<std::pair<int64_t, std::vector<ParameterValue>>>;  // (combination, values)
+  struct RunState {
+    const ProgressCallback& progress;
+    const std::atomic<bool>* cancel;
+    const std::string& workDir;
+    SweepOutcome& outcome;
+  };
+
   void checkSpec();
   void plan();
+  void openWorkArea(const std::string& workDir, const std::string& fingerprintText);
+  // Evaluates `todo` on `frames`, reading back the rows the work area already holds.
+  std::vector<SweepRow> runBatch(const Todo& todo, const SweepFrames& frames, int64_t slotBase,
+                                 bool validation, RunState& st);
+  std::vector<double> initialSteps() const;
+  void refine(RunState& st);
+  void validateBest(RunState& st);
   SweepRow evaluate(int64_t index, const std::vector<ParameterValue>& values, const SweepFrames& frames,
                     int64_t slotBase, const std::atomic<bool>* cancel) const;
   Scores score(const std::vector<ParameterValue>& values, const SweepFrames& frames, int64_t slotBase,
@@ -326,6 +341,135 @@ SweepRow SweepRunner::Impl::evaluate(int64_t index, const std::vector<ParameterV
   return row;
 }
 
+void SweepRunner::Impl::openWorkArea(const std::string& workDir, const std::string& fingerprintText) {
+  if (workDir.empty()) return;
+  makeDirectories(workDir);
+  const std::string fp = workDir + "/sweep.txt";
+  if (!fs::exists(fp)) {
+    writeFileAtomic(fp, fingerprintText);
+  } else if (readFileText(fp) != fingerprintText) {
+    throw Error(
+        QCoreApplication::translate("lb::Tune",
+                                    "%1: the work area of another sweep (other options); remove it or "
+                                    "choose another --out")
+            .arg(q(workDir))
+            .toStdString());
+  }
+}
+
+std::vector<SweepRow> SweepRunner::Impl::runBatch(const Todo& todo, const SweepFrames& frames,
+                                                  int64_t slotBase, bool validation, RunState& st) {
+  std::vector<SweepRow> rows(todo.size());
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < todo.size(); ++i) {
+    const std::string file =
+        st.workDir.empty() ? std::string() : st.workDir + "/" + rowFileName(todo[i].first, validation);
+    if (file.empty() || !fs::exists(file)) {
+      pending.push_back(i);
+      continue;
+    }
+    rows[i] = rowFromText(readFileText(file), file, spec.varied.size());
+    if (rows[i].combination != todo[i].first || rows[i].values != todo[i].second)
+      throw Error(
+          QCoreApplication::translate("lb::Tune", "%1: does not belong to this sweep; remove the work area")
+              .arg(q(file))
+              .toStdString());
+    std::lock_guard lock(progressMutex);
+    ++st.outcome.resumed;
+    ++done;
+    if (st.progress) st.progress({done, total, &rows[i], true});
+  }
+  parallelFor(pending.size(), spec.jobs, [&](size_t p) {
+    if (st.cancel && st.cancel->load()) throw Cancelled();
+    const size_t i = pending[p];
+    rows[i] = evaluate(todo[i].first, todo[i].second, frames, slotBase, st.cancel);
+    if (!st.workDir.empty())
+      writeFileAtomic(st.workDir + "/" + rowFileName(todo[i].first, validation), rowToText(rows[i]));
+    std::lock_guard lock(progressMutex);
+    ++done;
+    if (st.progress) st.progress({done, total, &rows[i], false});
+  });
+  return rows;
+}
+
+// The first refinement step of each parameter: its range step, or the smallest gap of its list.
+std::vector<double> SweepRunner::Impl::initialSteps() const {
+  std::vector<double> steps;
+  for (const VariedParameter& v : spec.varied) {
+    double step = v.range ? v.step : 0;
+    if (!v.range && v.values.size() > 1 && !std::holds_alternative<bool>(v.values[0]) &&
+        !std::holds_alternative<std::string>(v.values[0])) {
+      std::vector<double> xs;
+      for (const ParameterValue& x : v.values)
+        xs.push_back(std::holds_alternative<int64_t>(x) ? double(std::get<int64_t>(x)) : std::get<double>(x));
+      std::sort(xs.begin(), xs.end());
+      step = xs.back() - xs.front();
+      for (size_t j = 1; j < xs.size(); ++j) step = std::min(step, xs[j] - xs[j - 1]);
+    }
+    steps.push_back(step);
+  }
+  return steps;
+}
+
+// Coordinate descent from the best grid point: ±step along each parameter, the steps halved every
+// round, until a round improves nothing. Values already evaluated are not run again.
+void SweepRunner::Impl::refine(RunState& st) {
+  SweepOutcome& outcome = st.outcome;
+  std::vector<double> steps = initialSteps();
+  std::vector<ParameterValue> current = outcome.rows[*outcome.best].values;
+  for (int round = 0; round < kMaxRefineRounds; ++round) {
+    bool improved = false;
+    for (size_t k = 0; k < spec.varied.size(); ++k) {
+      const ParameterSpec& ps = *info.schema.find(spec.varied[k].key);
+      const bool isInt = ps.type == ParameterSpec::Type::Int;
+      if (ps.type != ParameterSpec::Type::Int && ps.type != ParameterSpec::Type::Double) continue;
+      steps[k] = isInt ? std::floor(steps[k] / 2) : steps[k] / 2;
+      if (!(steps[k] > (isInt ? 0.5 : 1e-9 * std::max(1.0, std::abs(ps.max - ps.min))))) continue;
+      Todo candidates;
+      const double x = isInt ? double(std::get<int64_t>(current[k])) : std::get<double>(current[k]);
+      for (double dx : {-steps[k], steps[k]}) {
+        const double y = isInt ? x + dx : std::round((x + dx) * 1e9) / 1e9;  // no binary noise in values
+        if (y < ps.min || y > ps.max) continue;
+        std::vector<ParameterValue> c = current;
+        c[k] = isInt ? ParameterValue(static_cast<int64_t>(std::llround(y))) : ParameterValue(y);
+        const bool seen = std::any_of(outcome.rows.begin(), outcome.rows.end(),
+                                      [&](const SweepRow& r) { return r.values == c; });
+        if (!seen) candidates.emplace_back(outcome.combinations + static_cast<int64_t>(candidates.size()), c);
+      }
+      if (candidates.empty()) continue;
+      total += static_cast<int64_t>(candidates.size());
+      std::vector<SweepRow> rows = runBatch(candidates, *train, 0, false, st);
+      outcome.combinations += static_cast<int64_t>(rows.size());
+      const size_t before = *outcome.best;
+      for (SweepRow& r : rows) outcome.rows.push_back(std::move(r));
+      finishOutcome(outcome, spec, objective, base);
+      if (*outcome.best != before) {
+        current = outcome.rows[*outcome.best].values;
+        improved = true;
+      }
+    }
+    if (!improved) break;
+  }
+}
+
+// Scores the K best eligible combinations on the validation frames.
+void SweepRunner::Impl::validateBest(RunState& st) {
+  SweepOutcome& outcome = st.outcome;
+  std::vector<size_t> order;
+  for (size_t i = 0; i < outcome.rows.size(); ++i)
+    if (outcome.rows[i].eligible) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return *outcome.rows[a].train.objective > *outcome.rows[b].train.objective;
+  });
+  order.resize(std::min(order.size(), static_cast<size_t>(spec.validateTop)));
+  Todo todo;
+  for (size_t i : order) todo.emplace_back(outcome.rows[i].combination, outcome.rows[i].values);
+  total += static_cast<int64_t>(todo.size());
+  std::vector<SweepRow> checked = runBatch(todo, *validation, kValidationSlotBase, true, st);
+  for (size_t j = 0; j < order.size(); ++j) outcome.rows[order[j]].validation = checked[j].train;
+  outcome.validated = true;
+}
+
 SweepOutcome SweepRunner::run(const ProgressCallback& progress, const std::atomic<bool>* cancel,
                               const std::string& workDir) {
   Impl& d = *d_;
@@ -334,143 +478,21 @@ SweepOutcome SweepRunner::run(const ProgressCallback& progress, const std::atomi
   const size_t frameCount = d.train->frames.size() + (d.validation ? d.validation->frames.size() : 0);
   d.cache = d.spec.stageReuse ? std::make_unique<StageCache>(d.info, std::max<size_t>(64, 4 * frameCount))
                               : nullptr;
-  const std::string fingerprintText = fingerprint();
-  if (!workDir.empty()) {
-    makeDirectories(workDir);
-    const std::string fp = workDir + "/sweep.txt";
-    if (fs::exists(fp)) {
-      if (readFileText(fp) != fingerprintText)
-        throw Error(
-            QCoreApplication::translate("lb::Tune",
-                                        "%1: the work area of another sweep (other options); remove it or "
-                                        "choose another --out")
-                .arg(q(workDir))
-                .toStdString());
-    } else {
-      writeFileAtomic(fp, fingerprintText);
-    }
-  }
+  d.openWorkArea(workDir, fingerprint());
   SweepOutcome outcome;
-  std::mutex outcomeMutex;
+  Impl::RunState st{progress, cancel, workDir, outcome};
   const auto [shardIndex, shardCount] = d.spec.shard.value_or(std::pair<int, int>{0, 1});
-
-  // Evaluates the combinations `todo` (index, values) on `frames`, reading back the finished ones.
-  const auto runBatch = [&](const std::vector<std::pair<int64_t, std::vector<ParameterValue>>>& todo,
-                            const SweepFrames& frames, int64_t slotBase, bool validation) {
-    std::vector<SweepRow> rows(todo.size());
-    std::vector<size_t> pending;
-    for (size_t i = 0; i < todo.size(); ++i) {
-      const std::string file =
-          workDir.empty() ? std::string() : workDir + "/" + rowFileName(todo[i].first, validation);
-      if (!file.empty() && fs::exists(file)) {
-        rows[i] = rowFromText(readFileText(file), file, d.spec.varied.size());
-        if (rows[i].combination != todo[i].first || rows[i].values != todo[i].second)
-          throw Error(QCoreApplication::translate("lb::Tune",
-                                                  "%1: does not belong to this sweep; remove the work area")
-                          .arg(q(file))
-                          .toStdString());
-        std::lock_guard lock(d.progressMutex);
-        ++outcome.resumed;
-        ++d.done;
-        if (progress) progress({d.done, d.total, &rows[i], true});
-      } else {
-        pending.push_back(i);
-      }
-    }
-    parallelFor(pending.size(), d.spec.jobs, [&](size_t p) {
-      if (cancel && cancel->load()) throw Cancelled();
-      const size_t i = pending[p];
-      rows[i] = d.evaluate(todo[i].first, todo[i].second, frames, slotBase, cancel);
-      if (!workDir.empty())
-        writeFileAtomic(workDir + "/" + rowFileName(todo[i].first, validation), rowToText(rows[i]));
-      std::lock_guard lock(d.progressMutex);
-      ++d.done;
-      if (progress) progress({d.done, d.total, &rows[i], false});
-    });
-    return rows;
-  };
-
-  std::vector<std::pair<int64_t, std::vector<ParameterValue>>> mine;
+  Impl::Todo mine;
   for (size_t i = 0; i < d.combinations.size(); ++i)
     if (static_cast<int>(i % static_cast<size_t>(shardCount)) == shardIndex)
       mine.emplace_back(static_cast<int64_t>(i), d.combinations[i]);
   d.done = 0;
   d.total = static_cast<int64_t>(mine.size());
-  outcome.rows = runBatch(mine, *d.train, 0, false);
+  outcome.rows = d.runBatch(mine, *d.train, 0, false, st);
   outcome.combinations = static_cast<int64_t>(d.combinations.size());
   finishOutcome(outcome, d.spec, d.objective, d.base);
-
-  if (d.spec.search.kind == SearchMode::Kind::Refine && outcome.best) {
-    // Coordinate descent from the best grid point: try ±step along each parameter, halving the steps
-    // every round, until a round improves nothing. Values already evaluated are not run again.
-    std::vector<double> steps;
-    for (const VariedParameter& v : d.spec.varied) {
-      double step = v.range ? v.step : 0;
-      if (!v.range && v.values.size() > 1 && !std::holds_alternative<bool>(v.values[0]) &&
-          !std::holds_alternative<std::string>(v.values[0])) {
-        std::vector<double> xs;
-        for (const ParameterValue& x : v.values)
-          xs.push_back(std::holds_alternative<int64_t>(x) ? double(std::get<int64_t>(x))
-                                                          : std::get<double>(x));
-        std::sort(xs.begin(), xs.end());
-        step = xs.back() - xs.front();
-        for (size_t j = 1; j < xs.size(); ++j) step = std::min(step, xs[j] - xs[j - 1]);
-      }
-      steps.push_back(step);
-    }
-    std::vector<ParameterValue> current = outcome.rows[*outcome.best].values;
-    for (int round = 0; round < kMaxRefineRounds; ++round) {
-      bool improved = false;
-      for (size_t k = 0; k < d.spec.varied.size(); ++k) {
-        const ParameterSpec& ps = *d.info.schema.find(d.spec.varied[k].key);
-        const bool isInt = ps.type == ParameterSpec::Type::Int;
-        if (ps.type != ParameterSpec::Type::Int && ps.type != ParameterSpec::Type::Double) continue;
-        steps[k] /= 2;
-        if (isInt) steps[k] = std::floor(steps[k]);
-        if (!(steps[k] > (isInt ? 0.5 : 1e-9 * std::max(1.0, std::abs(ps.max - ps.min))))) continue;
-        std::vector<std::pair<int64_t, std::vector<ParameterValue>>> candidates;
-        const double x = isInt ? double(std::get<int64_t>(current[k])) : std::get<double>(current[k]);
-        for (double dx : {-steps[k], steps[k]}) {
-          const double y = isInt ? x + dx : std::round((x + dx) * 1e9) / 1e9;  // no binary noise in values
-          if (y < ps.min || y > ps.max) continue;
-          std::vector<ParameterValue> c = current;
-          c[k] = isInt ? ParameterValue(static_cast<int64_t>(std::llround(y))) : ParameterValue(y);
-          const bool seen = std::any_of(outcome.rows.begin(), outcome.rows.end(),
-                                        [&](const SweepRow& r) { return r.values == c; });
-          if (!seen)
-            candidates.emplace_back(outcome.combinations + static_cast<int64_t>(candidates.size()), c);
-        }
-        if (candidates.empty()) continue;
-        d.total += static_cast<int64_t>(candidates.size());
-        std::vector<SweepRow> rows = runBatch(candidates, *d.train, 0, false);
-        outcome.combinations += static_cast<int64_t>(rows.size());
-        const size_t before = *outcome.best;
-        for (SweepRow& r : rows) outcome.rows.push_back(std::move(r));
-        finishOutcome(outcome, d.spec, d.objective, d.base);
-        if (*outcome.best != before) {
-          current = outcome.rows[*outcome.best].values;
-          improved = true;
-        }
-      }
-      if (!improved) break;
-    }
-  }
-
-  if (d.validation && outcome.best) {
-    std::vector<size_t> order;
-    for (size_t i = 0; i < outcome.rows.size(); ++i)
-      if (outcome.rows[i].eligible) order.push_back(i);
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-      return *outcome.rows[a].train.objective > *outcome.rows[b].train.objective;
-    });
-    order.resize(std::min(order.size(), static_cast<size_t>(d.spec.validateTop)));
-    std::vector<std::pair<int64_t, std::vector<ParameterValue>>> todo;
-    for (size_t i : order) todo.emplace_back(outcome.rows[i].combination, outcome.rows[i].values);
-    d.total += static_cast<int64_t>(todo.size());
-    std::vector<SweepRow> checked = runBatch(todo, *d.validation, kValidationSlotBase, true);
-    for (size_t j = 0; j < order.size(); ++j) outcome.rows[order[j]].validation = checked[j].train;
-    outcome.validated = true;
-  }
+  if (d.spec.search.kind == SearchMode::Kind::Refine && outcome.best) d.refine(st);
+  if (d.validation && outcome.best) d.validateBest(st);
   if (d.cache) {
     outcome.stageCacheHits = d.cache->hits();
     outcome.stageCacheMisses = d.cache->misses();
