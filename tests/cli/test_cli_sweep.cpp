@@ -56,16 +56,24 @@ QByteArray readBytes(const QString& path) {
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-// results.json without the fields that depend on the clock.
-QByteArray withoutTiming(QJsonObject o) {
-  QJsonArray rows = o.value(QStringLiteral("rows")).toArray();
-  for (qsizetype i = 0; i < rows.size(); ++i) {
-    QJsonObject r = rows[i].toObject();
-    r.remove(QStringLiteral("timing"));
-    rows[i] = r;
+// results.json as written, without the "timing" objects of the rows (the only clock-dependent fields
+// without --max-ms): the rest must be equal byte for byte.
+QByteArray withoutTiming(const QByteArray& json) {
+  QByteArray out;
+  qsizetype skipIndent = -1;
+  for (const QByteArray& line : json.split('\n')) {
+    const qsizetype indent = line.size() - line.trimmed().size() - (line.endsWith(' ') ? 1 : 0);
+    if (skipIndent >= 0) {
+      if (indent == skipIndent && line.trimmed().startsWith('}')) skipIndent = -1;
+      continue;
+    }
+    if (line.trimmed().startsWith("\"timing\": {")) {
+      skipIndent = line.indexOf('"');
+      continue;
+    }
+    out += line + '\n';
   }
-  o[QStringLiteral("rows")] = rows;
-  return QJsonDocument(o).toJson(QJsonDocument::Compact);
+  return out;
 }
 
 }  // namespace
@@ -189,8 +197,8 @@ class TestCliSweep : public QObject {
     }
     const test::ProcessResult r = test::runCli(sweepArgs(out, more), 600000);
     QCOMPARE(r.exitCode, 0);
-    QCOMPARE(withoutTiming(readJson(out + QStringLiteral("/results.json"))),
-             withoutTiming(readJson(reference + QStringLiteral("/results.json"))));
+    QCOMPARE(withoutTiming(readBytes(out + QStringLiteral("/results.json"))),
+             withoutTiming(readBytes(reference + QStringLiteral("/results.json"))));
     QCOMPARE(readBytes(out + QStringLiteral("/best.yaml")),
              readBytes(reference + QStringLiteral("/best.yaml")));
   }
@@ -213,8 +221,8 @@ class TestCliSweep : public QObject {
     const QString merged = tmp.filePath(QStringLiteral("merged"));
     const QString error = test::errorOf([&] { tune::mergeSweepParts(parts, merged.toStdString()); });
     QVERIFY2(error.isEmpty(), qPrintable(error));
-    QCOMPARE(withoutTiming(readJson(merged + QStringLiteral("/results.json"))),
-             withoutTiming(readJson(whole + QStringLiteral("/results.json"))));
+    QCOMPARE(withoutTiming(readBytes(merged + QStringLiteral("/results.json"))),
+             withoutTiming(readBytes(whole + QStringLiteral("/results.json"))));
     QCOMPARE(readBytes(merged + QStringLiteral("/best.yaml")),
              readBytes(whole + QStringLiteral("/best.yaml")));
     QVERIFY(!QFile::exists(merged + QStringLiteral("/part.json")));
@@ -283,8 +291,8 @@ class TestCliSweep : public QObject {
     const test::ProcessResult a = test::runCli(sweepArgs(with, {QStringLiteral("--json")}));
     QCOMPARE(a.exitCode, 0);
     QCOMPARE(test::runCli(sweepArgs(without, {QStringLiteral("--no-stage-reuse")})).exitCode, 0);
-    QCOMPARE(withoutTiming(readJson(with + QStringLiteral("/results.json"))),
-             withoutTiming(readJson(without + QStringLiteral("/results.json"))));
+    QCOMPARE(withoutTiming(readBytes(with + QStringLiteral("/results.json"))),
+             withoutTiming(readBytes(without + QStringLiteral("/results.json"))));
     const QJsonObject summary = QJsonDocument::fromJson(a.out.toUtf8()).object();
     // 4 combinations on 3 frames share one CA per frame: 3 computed, 9 reused.
     QCOMPARE(summary.value(QStringLiteral("stage_cache_misses")).toInt(), 3);
