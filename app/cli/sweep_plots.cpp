@@ -1,13 +1,16 @@
 // The sweep's plots/ rendered offscreen (OSMesa, no display) with the VTK charts of widgets/render:
 // registered with the core sweep engine when this executable starts, so `sweep` and a merge of sweep
-// parts both draw them.
-#ifdef LB_HAVE_RENDER
+// parts both draw them. Without the renderer nothing is registered and the sweep says so.
 #include "lidarbench/tune/sweep.h"
+
+#ifdef LB_HAVE_RENDER
 #include "render/image.h"
 #include "render/offscreen_renderer.h"
 #include "render/sweep_charts.h"
+#endif
 
 namespace lb::cli {
+#ifdef LB_HAVE_RENDER
 namespace {
 
 std::vector<std::string> renderSweepPlots(const tune::SweepPlotInput& in, const std::string& plotsDir) {
@@ -28,5 +31,5 @@ const bool registered = [] {
 }();
 
 }  // namespace
-}  // namespace lb::cli
 #endif
+}  // namespace lb::cli
