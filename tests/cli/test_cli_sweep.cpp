@@ -56,16 +56,24 @@ QByteArray readBytes(const QString& path) {
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-// results.json without the fields that depend on the clock.
-QByteArray withoutTiming(QJsonObject o) {
-  QJsonArray rows = o.value(QStringLiteral("rows")).toArray();
-  for (qsizetype i = 0; i < rows.size(); ++i) {
-    QJsonObject r = rows[i].toObject();
-    r.remove(QStringLiteral("timing"));
-    rows[i] = r;
+// results.json as written, without the "timing" objects of the rows (the only clock-dependent fields
+// without --max-ms): the rest must be equal byte for byte.
+QByteArray withoutTiming(const QByteArray& json) {
+  QByteArray out;
+  qsizetype skipIndent = -1;
+  for (const QByteArray& line : json.split('\n')) {
+    const qsizetype indent = line.size() - line.trimmed().size() - (line.endsWith(' ') ? 1 : 0);
+    if (skipIndent >= 0) {
+      if (indent == skipIndent && line.trimmed().startsWith('}')) skipIndent = -1;
+      continue;
+    }
+    if (line.trimmed().startsWith("\"timing\": {")) {
+      skipIndent = line.indexOf('"');
+      continue;
+    }
+    out += line + '\n';
   }
-  o[QStringLiteral("rows")] = rows;
-  return QJsonDocument(o).toJson(QJsonDocument::Compact);
+  return out;
 }
 
 }  // namespace
@@ -181,15 +189,16 @@ class TestCliSweep : public QObject {
       p.waitForFinished(20);
     }
     p.waitForFinished(-1);
-    if (killed) {
+    QVERIFY2(killed, "the sweep ended before three of its 32 combinations were recorded");
+    {
       QVERIFY2(!QFile::exists(out + QStringLiteral("/results.json")),
                "a killed sweep left a complete output");
       QVERIFY(QDir(work).exists());
     }
     const test::ProcessResult r = test::runCli(sweepArgs(out, more), 600000);
     QCOMPARE(r.exitCode, 0);
-    QCOMPARE(withoutTiming(readJson(out + QStringLiteral("/results.json"))),
-             withoutTiming(readJson(reference + QStringLiteral("/results.json"))));
+    QCOMPARE(withoutTiming(readBytes(out + QStringLiteral("/results.json"))),
+             withoutTiming(readBytes(reference + QStringLiteral("/results.json"))));
     QCOMPARE(readBytes(out + QStringLiteral("/best.yaml")),
              readBytes(reference + QStringLiteral("/best.yaml")));
   }
@@ -212,8 +221,8 @@ class TestCliSweep : public QObject {
     const QString merged = tmp.filePath(QStringLiteral("merged"));
     const QString error = test::errorOf([&] { tune::mergeSweepParts(parts, merged.toStdString()); });
     QVERIFY2(error.isEmpty(), qPrintable(error));
-    QCOMPARE(withoutTiming(readJson(merged + QStringLiteral("/results.json"))),
-             withoutTiming(readJson(whole + QStringLiteral("/results.json"))));
+    QCOMPARE(withoutTiming(readBytes(merged + QStringLiteral("/results.json"))),
+             withoutTiming(readBytes(whole + QStringLiteral("/results.json"))));
     QCOMPARE(readBytes(merged + QStringLiteral("/best.yaml")),
              readBytes(whole + QStringLiteral("/best.yaml")));
     QVERIFY(!QFile::exists(merged + QStringLiteral("/part.json")));
@@ -233,6 +242,48 @@ class TestCliSweep : public QObject {
     QVERIFY2(notPart.contains(QStringLiteral("no part.json")), qPrintable(notPart));
   }
 
+  void refineAndSplit() {
+    QTemporaryDir tmp;
+    // refine: the grid's 4 rows, then coordinate descent adds rows; the best never gets worse.
+    const QString out = tmp.filePath(QStringLiteral("refine"));
+    const test::ProcessResult r = test::runCli(
+        sweepArgs(out, {QStringLiteral("--search"), QStringLiteral("refine"), QStringLiteral("--split"),
+                        QStringLiteral("0.67"), QStringLiteral("--top"), QStringLiteral("2")}));
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QJsonObject results = readJson(out + QStringLiteral("/results.json"));
+    const QJsonArray rows = results.value(QStringLiteral("rows")).toArray();
+    QVERIFY(rows.size() > 4);
+    double gridBest = 0;
+    int validated = 0;
+    for (const QJsonValue& v : rows) {
+      const QJsonObject row = v.toObject();
+      if (row.value(QStringLiteral("combination")).toInt() < 4)
+        gridBest = std::max(gridBest, row.value(QStringLiteral("objective")).toDouble());
+      QCOMPARE(row.value(QStringLiteral("frames")).toInt(), 2);  // floor(0.67 * 3) frames train
+      if (row.value(QStringLiteral("validation")).isObject()) {
+        ++validated;
+        QCOMPARE(row.value(QStringLiteral("validation")).toObject().value(QStringLiteral("frames")).toInt(),
+                 1);
+      }
+    }
+    QCOMPARE(validated, 2);
+    QVERIFY(results.value(QStringLiteral("best")).toObject().value(QStringLiteral("objective")).toDouble() >=
+            gridBest);
+    QVERIFY(r.out.contains(QStringLiteral("Train vs validation")));
+
+    // Options that cannot go together are refused before anything runs.
+    const test::ProcessResult shardRefine = test::runCli(
+        sweepArgs(tmp.filePath(QStringLiteral("x")), {QStringLiteral("--search"), QStringLiteral("refine"),
+                                                      QStringLiteral("--shard"), QStringLiteral("0/2")}));
+    QCOMPARE(shardRefine.exitCode, 2);
+    QVERIFY2(shardRefine.err.contains(QStringLiteral("not supported with --search refine")),
+             qPrintable(shardRefine.err));
+    const test::ProcessResult badShard = test::runCli(
+        sweepArgs(tmp.filePath(QStringLiteral("x")), {QStringLiteral("--shard"), QStringLiteral("3/3")}));
+    QCOMPARE(badShard.exitCode, 2);
+    QVERIFY(!QFile::exists(tmp.filePath(QStringLiteral("x"))));
+  }
+
   void stageReuseChangesNothingButTime() {
     QTemporaryDir tmp;
     const QString with = tmp.filePath(QStringLiteral("with")),
@@ -240,8 +291,8 @@ class TestCliSweep : public QObject {
     const test::ProcessResult a = test::runCli(sweepArgs(with, {QStringLiteral("--json")}));
     QCOMPARE(a.exitCode, 0);
     QCOMPARE(test::runCli(sweepArgs(without, {QStringLiteral("--no-stage-reuse")})).exitCode, 0);
-    QCOMPARE(withoutTiming(readJson(with + QStringLiteral("/results.json"))),
-             withoutTiming(readJson(without + QStringLiteral("/results.json"))));
+    QCOMPARE(withoutTiming(readBytes(with + QStringLiteral("/results.json"))),
+             withoutTiming(readBytes(without + QStringLiteral("/results.json"))));
     const QJsonObject summary = QJsonDocument::fromJson(a.out.toUtf8()).object();
     // 4 combinations on 3 frames share one CA per frame: 3 computed, 9 reused.
     QCOMPARE(summary.value(QStringLiteral("stage_cache_misses")).toInt(), 3);
