@@ -313,6 +313,7 @@ ZoneOutput ZoneSegmenter::classify() {
   out.tiltDeg = tilt_;
   out.noise = noise_;
   out.regions = static_cast<int>(regions_.size());
+  out.inRange = order_.size();
   // Thresholds learned from the frame: per concentric ring the typical ground height of its upright
   // regions (median + 3 robust sigma, at least the margin), per zone their median flatness.
   std::vector<std::vector<float>> heights(static_cast<size_t>(ringCount_));

@@ -43,6 +43,7 @@ struct ZoneOutput {
   double tiltDeg = 0;                   // of the levelling plane (0 when levelling is off or distrusted)
   double sensorHeight = 0;              // used (given or estimated)
   int regions = 0, fittedRegions = 0, groundRegions = 0, inheritedRegions = 0;
+  size_t inRange = 0;  // points within the zones
 };
 
 // The stages, run in this order by the plugin (each one timed on its own).

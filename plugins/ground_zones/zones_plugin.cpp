@@ -1,6 +1,8 @@
 // ground.zones: region-wise ground planes on a concentric zone model (Patchwork / Patchwork++ ideas).
 #include <QCoreApplication>
 #include <QObject>
+#include <algorithm>
+#include <cmath>
 
 #include "geometry.h"
 #include "lidarbench/class_table.h"
@@ -38,6 +40,30 @@ ZoneOptions optionsFrom(const ParameterValues& p) {
   return o;
 }
 
+// A survey cloud (airborne tile, no sensor pose): the zone model is centred on the cloud, a virtual sensor
+// kVirtualHeight above its lowest points, and scaled so the last zone reaches its corners.
+constexpr double kVirtualHeight = 2.0;
+bool centreOnCloud(const Frame& frame, ZoneOptions& o) {
+  float lo[3] = {frame.x[0], frame.y[0], frame.z[0]}, hi[3] = {frame.x[0], frame.y[0], frame.z[0]};
+  for (size_t i = 1; i < frame.size(); ++i) {
+    const float p[3] = {frame.x[i], frame.y[i], frame.z[i]};
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  std::vector<float> zs;
+  const size_t stride = std::max<size_t>(1, frame.size() / 20000);
+  for (size_t i = 0; i < frame.size(); i += stride) zs.push_back(frame.z[i]);
+  std::nth_element(zs.begin(), zs.begin() + static_cast<long>(zs.size() / 50), zs.end());
+  o.sensorPosition = {(lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0, zs[zs.size() / 50] + kVirtualHeight};
+  const double reach = std::hypot(hi[0] - lo[0], hi[1] - lo[1]) / 2.0 + 1.0;
+  const double scale = std::max(1.0, reach / o.maxRange);
+  for (double& e : o.zoneEdges) e *= scale;
+  o.maxRange *= scale;
+  return true;
+}
+
 class ZonesGround : public Algorithm {
  public:
   Result run(const Frame& frame, const ParameterValues& params, RunContext& ctx) override {
@@ -48,11 +74,6 @@ class ZonesGround : public Algorithm {
           frame, QCoreApplication::translate("lb::GroundZones", "frame has NaN or infinite coordinates")
                      .toStdString());
     ZoneOptions o = optionsFrom(params);
-    // A frame in world coordinates (relative to a non-zero origin, as the simulator's power-line scenes)
-    // has its sensor where the source's pose says; other frames are in the sensor's own coordinates.
-    const bool world = frame.origin != Vec3d{0.0, 0.0, 0.0};
-    if (world && ctx.sensor())
-      o.sensorPosition = {ctx.sensor()->pose.x, ctx.sensor()->pose.y, ctx.sensor()->pose.z};
     if (!(o.minRange < o.zoneEdges[0] && o.zoneEdges[0] < o.zoneEdges[1] && o.zoneEdges[1] < o.zoneEdges[2] &&
           o.zoneEdges[2] < o.maxRange))
       throw Error(
@@ -60,6 +81,14 @@ class ZonesGround : public Algorithm {
               "lb::GroundZones",
               "ground.zones: the zones need min_range < zone1_start < zone2_start < zone3_start < max_range")
               .toStdString());
+    // A frame in world coordinates (relative to a non-zero origin, as the simulator's power-line scenes)
+    // has its sensor where the source's pose says; other frames are in the sensor's own coordinates.
+    const bool world = frame.origin != Vec3d{0.0, 0.0, 0.0};
+    bool virtualSensor = false;
+    if (world && ctx.sensor())
+      o.sensorPosition = {ctx.sensor()->pose.x, ctx.sensor()->pose.y, ctx.sensor()->pose.z};
+    else if (world)
+      virtualSensor = centreOnCloud(frame, o);
     ZoneSegmenter seg(frame, o);
     {
       auto scope = ctx.stage("level");
@@ -79,8 +108,14 @@ class ZonesGround : public Algorithm {
       auto scope = ctx.stage("classify");
       out = seg.classify();
     }
+    if (out.inRange == 0)
+      return emptyResult(
+          frame, QCoreApplication::translate("lb::GroundZones",
+                                             "no point lies between min_range and max_range of the sensor")
+                     .toStdString());
     Result r;
     std::vector<uint16_t> cls(frame.size(), kUnlabeled);
+    r.scalars["virtual_sensor"] = virtualSensor ? 1.0 : 0.0;
     for (uint32_t i : out.ground) cls[i] = kGround;
     for (uint32_t i : out.noise) cls[i] = kNoise;
     r.scalars["tilt_deg"] = out.tiltDeg;
