@@ -21,3 +21,5 @@ lb_add_qt_test(NAME test_plugins_idler_units LABELS plugins LIBRARIES Eigen3::Ei
 target_include_directories(test_plugins_idler_units PRIVATE "${IDLER_DIR}")
 lb_add_qt_test(NAME test_plugins_idler_sim SOURCES test_plugins_idler_sim.cpp LABELS plugins)
 add_dependencies(test_plugins_idler_sim lbplugin_idler_density)
+lb_add_qt_test(NAME test_plugins_ground SOURCES test_plugins_ground.cpp LABELS plugins LIBRARIES lb_plugin_test_scenes)
+add_dependencies(test_plugins_ground ${lb_plugin_targets})

@@ -161,15 +161,16 @@ class TestPluginsSynthetic : public QObject {
     QVERIFY(std::abs(ra.scalars.at("normal_tilt_deg") - 20.0) < 1.0);  // the plane carries the tilt
   }
 
-  void dotProductNeedsRings() {
+  // Without the ring field the runner reconstructs the rings from the elevations: the same ground.
+  void dotProductWithoutRings() {
     std::vector<uint16_t> truth;
-    Frame f = ringScan(yard(), {}, truth);
-    f.attributes &= ~Frame::kRing;
-    PluginUnderTest p("ground.dot_product");
-    const Result r = p.run(f);
-    QVERIFY(r.message.find("ring") != std::string::npos);
-    QVERIFY(r.pointClass);
-    QCOMPARE(std::count(r.pointClass->begin(), r.pointClass->end(), uint16_t(kGround)), 0);
+    const Frame withRings = ringScan(yard(), {}, truth);
+    Frame f = withRings;
+    f.attributes &= ~(Frame::kRing | Frame::kAzimuth);
+    const Counts with = groundCounts("ground.dot_product", withRings, truth);
+    const Counts without = groundCounts("ground.dot_product", f, truth);
+    qInfo("with rings %s | reconstructed %s", with.text().c_str(), without.text().c_str());
+    QVERIFY2(without.f1() >= with.f1() - 0.01, without.text().c_str());
   }
 
   // HDL-32E-like elevations (−30.67…+10.67 by 1.33) and a finer azimuth step work the same way.
