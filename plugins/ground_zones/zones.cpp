@@ -152,6 +152,9 @@ void ZoneSegmenter::level() {
   x_.clear();
   y_.clear();
   z_.clear();
+  x_.reserve(n);
+  y_.reserve(n);
+  z_.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const float px = f_.x[i] - sx, py = f_.y[i] - sy, pz = f_.z[i] - sz;
     if (px * px + py * py + pz * pz < minR2) continue;  // drops no-return points at the sensor, too
