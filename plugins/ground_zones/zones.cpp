@@ -78,7 +78,11 @@ float quantile(std::vector<float> v, double q) {
 
 }  // namespace
 
-ZoneSegmenter::ZoneSegmenter(const Frame& frame, const ZoneOptions& options) : f_(frame), o_(options) {}
+void ZoneSegmenter::reset(const Frame& frame, const ZoneOptions& options) {
+  f_ = &frame;
+  o_ = options;
+  height_ = tilt_ = 0;
+}
 
 // The dominant ground near the sensor, whatever the sensor's tilt: RANSAC over a sample of the points
 // within kLevelRadius (planes tilted beyond maxTiltDeg or with the sensor below them are not ground;
@@ -143,7 +147,8 @@ std::optional<ZoneSegmenter::Pca> ZoneSegmenter::levellingPlane() const {
 }
 
 void ZoneSegmenter::level() {
-  const size_t n = f_.size();
+  const Frame& f = *f_;
+  const size_t n = f.size();
   const float minR2 = static_cast<float>(o_.minRange * o_.minRange);
   const float sx = static_cast<float>(o_.sensorPosition[0]), sy = static_cast<float>(o_.sensorPosition[1]),
               sz = static_cast<float>(o_.sensorPosition[2]);
@@ -156,7 +161,7 @@ void ZoneSegmenter::level() {
   y_.reserve(n);
   z_.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    const float px = f_.x[i] - sx, py = f_.y[i] - sy, pz = f_.z[i] - sz;
+    const float px = f.x[i] - sx, py = f.y[i] - sy, pz = f.z[i] - sz;
     if (px * px + py * py + pz * pz < minR2) continue;  // drops no-return points at the sensor, too
     index_.push_back(static_cast<uint32_t>(i));
     x_.push_back(px);
@@ -214,7 +219,8 @@ void ZoneSegmenter::bin() {
       }
     ringBase += rings;
   }
-  std::vector<int32_t> regionOf(index_.size(), -1);
+  std::vector<int32_t>& regionOf = regionOf_;
+  regionOf.assign(index_.size(), -1);
   std::vector<uint32_t> count(regions_.size() + 1, 0);
   const float noiseZ = static_cast<float>(-height_ - o_.noiseDepth);
   noise_.clear();
@@ -237,7 +243,8 @@ void ZoneSegmenter::bin() {
   }
   start_.assign(regions_.size() + 1, 0);
   for (size_t r = 0; r < regions_.size(); ++r) start_[r + 1] = start_[r] + count[r + 1];
-  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+  std::vector<uint32_t>& fill = fill_;
+  fill.assign(start_.begin(), start_.end() - 1);
   order_.assign(start_.back(), 0);
   for (size_t k = 0; k < index_.size(); ++k)
     if (regionOf[k] >= 0) order_[fill[static_cast<size_t>(regionOf[k])]++] = static_cast<uint32_t>(k);
@@ -247,15 +254,16 @@ void ZoneSegmenter::fitRegion(Region& g, size_t begin, size_t end) {
   const size_t n = end - begin;
   if (n < static_cast<size_t>(std::max(3, o_.minPoints))) return;
   const std::span<const uint32_t> pts(order_.data() + begin, n);
-  std::vector<float> zs(n);
+  std::vector<float>& zs = zs_;
+  zs.resize(n);
   for (size_t j = 0; j < n; ++j) zs[j] = z_[pts[j]];
   const size_t k = std::min(static_cast<size_t>(o_.numLpr), n);
   std::nth_element(zs.begin(), zs.begin() + static_cast<long>(k - 1), zs.end());
   double lpr = 0;
   for (size_t j = 0; j < k; ++j) lpr += zs[j];
   lpr /= static_cast<double>(k);
-  std::vector<uint32_t> support;
-  support.reserve(n);
+  std::vector<uint32_t>& support = support_;
+  support.clear();
   size_t above = 0;
   for (uint32_t i : pts) {
     if (z_[i] < lpr + o_.thSeeds) support.push_back(i);
@@ -345,7 +353,8 @@ ZoneOutput ZoneSegmenter::classify() {
 
   // Each sector walks outward, ring by ring, carrying the plane of its last ground region (at first the
   // levelled ground plane z = −height).
-  std::vector<uint8_t> isGround(index_.size(), 0);
+  std::vector<uint8_t>& isGround = isGround_;
+  isGround.assign(index_.size(), 0);
   struct Carried {
     float normal[3] = {0, 0, 1};
     float d = 0;
@@ -403,6 +412,7 @@ ZoneOutput ZoneSegmenter::classify() {
         }
       }
   }
+  out.ground.reserve(index_.size());
   for (size_t k = 0; k < index_.size(); ++k)
     if (isGround[k]) out.ground.push_back(index_[k]);
   return out;

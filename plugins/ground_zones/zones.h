@@ -49,7 +49,9 @@ struct ZoneOutput {
 // The stages, run in this order by the plugin (each one timed on its own).
 class ZoneSegmenter {
  public:
-  ZoneSegmenter(const Frame& frame, const ZoneOptions& options);
+  // Keeps its buffers between frames (an instance per algorithm instance): large frames then cost no
+  // fresh pages.
+  void reset(const Frame& frame, const ZoneOptions& options);
   void level();  // ground orientation and sensor height; levelled coordinates of the points in range
   void bin();    // region of every point (counting sort by region)
   void fit();    // a plane per region
@@ -76,7 +78,7 @@ class ZoneSegmenter {
   void fitRegion(Region& g, size_t begin, size_t end);
   enum class Verdict { Own, Inherit, Step, Foot, NotUpright, Elevated };
   Verdict judge(const Region& g, double step, double tolerance, float maxHeight, float flatLimit) const;
-  const Frame& f_;
+  const Frame* f_ = nullptr;
   ZoneOptions o_;
   double height_ = 0, tilt_ = 0;
   std::vector<uint32_t> index_;   // frame index of each kept point
@@ -84,6 +86,10 @@ class ZoneSegmenter {
   std::vector<uint32_t> order_;   // kept points sorted by region
   std::vector<uint32_t> start_;   // region r's points: order_[start_[r] .. start_[r + 1])
   std::vector<uint32_t> noise_;
+  std::vector<int32_t> regionOf_;  // scratch buffers, kept for their capacity
+  std::vector<uint32_t> fill_, support_;
+  std::vector<float> zs_;
+  std::vector<uint8_t> isGround_;
   std::vector<Region> regions_;
   std::vector<int> zoneOfRing_;
   int ringCount_ = 0;

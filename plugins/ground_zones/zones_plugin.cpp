@@ -89,7 +89,8 @@ class ZonesGround : public Algorithm {
       o.sensorPosition = {ctx.sensor()->pose.x, ctx.sensor()->pose.y, ctx.sensor()->pose.z};
     else if (world)
       virtualSensor = centreOnCloud(frame, o);
-    ZoneSegmenter seg(frame, o);
+    ZoneSegmenter& seg = segmenter_;
+    seg.reset(frame, o);
     {
       auto scope = ctx.stage("level");
       seg.level();
@@ -131,6 +132,9 @@ class ZonesGround : public Algorithm {
     r.pointClass = std::move(cls);
     return r;
   }
+
+ private:
+  ZoneSegmenter segmenter_;
 };
 
 }  // namespace
