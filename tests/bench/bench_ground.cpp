@@ -13,6 +13,7 @@
 #include "../plugins/plugin_runner.h"
 #include "lidarbench/frame_source.h"
 #include "lidarbench/io/formats.h"
+#include "lidarbench/scan_structure.h"
 #include "test_support.h"
 
 namespace {
@@ -64,6 +65,15 @@ void BM_DotProductKitti(benchmark::State& s) {
 void BM_GpfKitti(benchmark::State& s) {
   runPlugin(s, "ground.gpf", kitti());
 }
+// The runner's ring reconstruction alone (what ground.dot_product costs on a ring-less file beyond its stages).
+void BM_ScanStructureKitti(benchmark::State& s) {
+  for (auto _ : s) benchmark::DoNotOptimize(lb::reconstructScanStructure(kitti(), {}));
+}
+void BM_ScanStructureOs128(benchmark::State& s) {
+  Frame f = os128(false);
+  f.attributes &= ~(Frame::kRing | Frame::kAzimuth);
+  for (auto _ : s) benchmark::DoNotOptimize(lb::reconstructScanStructure(f, {}));
+}
 void BM_ZonesOs128(benchmark::State& s) {
   runPlugin(s, "ground.zones", os128(false));
 }
@@ -83,6 +93,8 @@ BENCHMARK(BM_ZonesKitti)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaneRansacKitti)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DotProductKitti)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GpfKitti)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanStructureKitti)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScanStructureOs128)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ZonesOs128)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaneRansacOs128)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlaneRansacOs128WithZeros)->Unit(benchmark::kMillisecond);
