@@ -26,7 +26,8 @@ const Frame& kitti() {
 }
 
 const Frame& os128(bool zeros) {
-  static const Frame plain = lb::openSource("sim:conveyor?tilt=0&height=1.8&sensor=os128&seed=4")->readFrame(0);
+  static const Frame plain =
+      lb::openSource("sim:conveyor?tilt=0&height=1.8&sensor=os128&seed=4")->readFrame(0);
   static const Frame withZeros = [] {
     Frame f = plain;
     const size_t n = f.size() * 15 / 85;
@@ -65,7 +66,8 @@ void BM_DotProductKitti(benchmark::State& s) {
 void BM_GpfKitti(benchmark::State& s) {
   runPlugin(s, "ground.gpf", kitti());
 }
-// The runner's ring reconstruction alone (what ground.dot_product costs on a ring-less file beyond its stages).
+// The runner's ring reconstruction alone (what ground.dot_product costs on a ring-less file beyond its
+// stages).
 void BM_ScanStructureKitti(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(lb::reconstructScanStructure(kitti(), {}));
 }

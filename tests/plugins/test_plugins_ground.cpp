@@ -86,6 +86,31 @@ class TestPluginsGround : public QObject {
     QVERIFY(s.highGround <= 0.01);
   }
 
+  // An Ouster-style frame: 128 lasers, no ring field, 15 % no-return points at the origin.
+  void dotProductOnOusterStyleFrame() {
+    auto source = openSource("sim:crane_yard?seed=5&tilt=10&sensor=os128");
+    const Frame sim = source->readFrame(0);
+    std::vector<uint16_t> truth;
+    for (uint32_t packed : source->truth(sim)->points) truth.push_back(labelClass(packed));
+    Frame f = sim;
+    f.attributes &= ~(Frame::kRing | Frame::kAzimuth);
+    const size_t zeros = f.size() * 15 / 85;
+    for (size_t k = 0; k < zeros; ++k) {
+      f.push(0, 0, 0);
+      truth.push_back(kUnlabeled);
+    }
+    PluginUnderTest withRings("ground.dot_product"), ringless("ground.dot_product");
+    const Result ra = withRings.run(sim);
+    const std::vector<uint16_t> simTruth(truth.begin(), truth.begin() + static_cast<long>(sim.size()));
+    const Counts a = pointCounts(*ra.pointClass, simTruth, kGround);
+    const Result r = ringless.run(f);
+    QVERIFY2(r.message.empty(), r.message.c_str());
+    const Counts b = pointCounts(*r.pointClass, truth, kGround);
+    qInfo("os128 crane_yard: with rings %s | ring-less with zeros %s", a.text().c_str(), b.text().c_str());
+    QVERIFY2(b.f1() >= a.f1() - 0.01, b.text().c_str());
+    for (size_t i = sim.size(); i < f.size(); ++i) QVERIFY((*r.pointClass)[i] != kGround);
+  }
+
   void dotProductRefusesAirborne_data() {
     QTest::addColumn<QString>("file");
     QTest::newRow("ahn4") << "las/ahn4_12AN2_20.las";
