@@ -43,7 +43,8 @@ Counts simulatedGround(const std::string& id, const std::string& spec, int frame
   for (int k = 0; k < frames; ++k) {
     const Frame f = source->readFrame(k);
     std::vector<uint16_t> truth;
-    for (uint32_t packed : source->truth(f)->points) truth.push_back(labelClass(packed));
+    const auto labels = source->truth(f);
+    for (uint32_t packed : labels->points) truth.push_back(labelClass(packed));
     RunContext ctx;
     ctx.setSensor(source->sensor());
     const Result r = runAlgorithm(*setup.algorithm, setup.info, f, setup.parameters, ctx);
@@ -91,7 +92,8 @@ class TestPluginsGround : public QObject {
     auto source = openSource("sim:crane_yard?seed=5&tilt=10&sensor=os128");
     const Frame sim = source->readFrame(0);
     std::vector<uint16_t> truth;
-    for (uint32_t packed : source->truth(sim)->points) truth.push_back(labelClass(packed));
+    const auto labels = source->truth(sim);
+    for (uint32_t packed : labels->points) truth.push_back(labelClass(packed));
     Frame f = sim;
     f.attributes &= ~(Frame::kRing | Frame::kAzimuth);
     const size_t zeros = f.size() * 15 / 85;
