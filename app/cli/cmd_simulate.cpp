@@ -42,12 +42,12 @@ int runSimulate(const QStringList& args) {
       {QStringLiteral("seed"),
        QCoreApplication::translate("lb::cli", "Random seed (default 0 or the scene's seed= option)."),
        QStringLiteral("S")});
-  parser.addOption(
-      {QStringLiteral("sensor"),
-       QCoreApplication::translate(
-           "lb::cli",
-           "Sensor: vlp16, vlp16_hires, hdl32e, vlp32c, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file."),
-       QStringLiteral("NAME")});
+  parser.addOption({QStringLiteral("sensor"),
+                    QCoreApplication::translate("lb::cli",
+                                                "Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, "
+                                                "hokuyo_urg04lx, mems_40x30 or a sensor .yaml "
+                                                "file."),
+                    QStringLiteral("NAME")});
   if (!parseCommand(parser, args, specOf("simulate"), 0, 0)) return 0;
   const std::string scene = toStd(parser.value(QStringLiteral("scene")));
   const std::string out = toStd(parser.value(QStringLiteral("out")));
