@@ -24,3 +24,5 @@ add_dependencies(test_plugins_idler_sim lbplugin_idler_density)
 # idler.density through a sweep's StageCache: identical results, CA computed once per frame and CA key set.
 lb_add_qt_test(NAME test_plugins_idler_reuse SOURCES test_plugins_idler_reuse.cpp LABELS plugins eval)
 add_dependencies(test_plugins_idler_reuse lbplugin_idler_density)
+lb_add_qt_test(NAME test_plugins_ground SOURCES test_plugins_ground.cpp LABELS plugins LIBRARIES lb_plugin_test_scenes)
+add_dependencies(test_plugins_ground ${lb_plugin_targets})
