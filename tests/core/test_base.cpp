@@ -15,6 +15,10 @@
 using namespace lb;
 namespace fs = std::filesystem;
 
+std::span<const uint8_t> bytesOf(std::string_view s) {
+  return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
+}
+
 class TestBase : public QObject {
   Q_OBJECT
 
@@ -28,6 +32,32 @@ class TestBase : public QObject {
     int files = 0;
     for (auto& e : fs::directory_iterator(dir.path().toStdString())) files += e.is_regular_file() ? 1 : 0;
     QCOMPARE(files, 1);
+  }
+
+  void atomicFileWriterInPieces() {
+    QTemporaryDir dir;
+    const std::string path = dir.filePath("b.bin").toStdString();
+    writeFileAtomic(path, std::string_view("old"));
+    const auto files = [&] {
+      int n = 0;
+      for (auto& e : fs::directory_iterator(dir.path().toStdString())) n += e.is_regular_file() ? 1 : 0;
+      return n;
+    };
+    {
+      AtomicFileWriter out(path);
+      out.write(bytesOf("-----world"));
+      QCOMPARE(files(), 2);                              // the temp file beside the target
+      QCOMPARE(readFileText(path), std::string("old"));  // untouched until commit()
+    }                                                    // no commit: the temp file goes, the target stays
+    QCOMPARE(files(), 1);
+    QCOMPARE(readFileText(path), std::string("old"));
+    AtomicFileWriter out(path);
+    out.write(bytesOf("-----world"));
+    out.writeAt(0, bytesOf("hello"));
+    QCOMPARE(out.size(), uint64_t(10));
+    out.commit();
+    QCOMPARE(readFileText(path), std::string("helloworld"));
+    QCOMPARE(files(), 1);
   }
 
   void atomicWriteIntoReadOnlyDirectoryFailsClearly() {
@@ -100,9 +130,17 @@ class TestBase : public QObject {
 
   void jsonWriterNullsAndEscapes() {
     JsonWriter w(0);
-    w.beginObject().field("a", 1).field("r", std::nan("")).field("s", "q\"\n").key("l").beginArray().value(true).endArray();
+    w.beginObject()
+        .field("a", 1)
+        .field("r", std::nan(""))
+        .field("s", "q\"\n")
+        .key("l")
+        .beginArray()
+        .value(true)
+        .endArray();
     w.key("o").beginObject().endObject().endObject();
-    QCOMPARE(QString::fromStdString(w.str()), QString("{\"a\":1,\"r\":null,\"s\":\"q\\\"\\n\",\"l\":[true],\"o\":{}}"));
+    QCOMPARE(QString::fromStdString(w.str()),
+             QString("{\"a\":1,\"r\":null,\"s\":\"q\\\"\\n\",\"l\":[true],\"o\":{}}"));
     JsonWriter pretty;
     pretty.beginObject().field("x", 0.25).endObject();
     QVERIFY(pretty.str().find("\n  \"x\": 0.25\n") != std::string::npos);

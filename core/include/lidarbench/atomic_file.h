@@ -12,6 +12,29 @@ namespace lb {
 void writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes);
 void writeFileAtomic(const std::string& path, std::string_view text);
 
+// The same, for a file written in pieces (large outputs never held whole in memory): bytes go to a temp
+// file in the target's directory; commit() syncs it and renames it into place. Destroyed without commit()
+// (an exception on the way), the temp file is removed and the target is untouched. Throws lb::Error naming
+// the target.
+class AtomicFileWriter {
+ public:
+  explicit AtomicFileWriter(std::string path);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+  void write(std::span<const uint8_t> bytes);
+  // Overwrites bytes already written (a header completed once the data after it is known).
+  void writeAt(uint64_t offset, std::span<const uint8_t> bytes);
+  uint64_t size() const { return size_; }
+  void commit();
+
+ private:
+  [[noreturn]] void fail(const char* what, int err);
+  std::string path_, tmp_;
+  int fd_ = -1;
+  uint64_t size_ = 0;
+};
+
 // Reads a whole file; throws lb::Error naming the file. Refuses files over `maxBytes`.
 std::vector<uint8_t> readFileBytes(const std::string& path, uint64_t maxBytes = uint64_t(1) << 36);
 std::string readFileText(const std::string& path, uint64_t maxBytes = uint64_t(1) << 30);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -44,44 +45,78 @@ std::string parentOf(const std::string& path) {
 
 }  // namespace
 
-void writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes) {
-  const std::string dir = parentOf(path);
-  const std::string tmp = dir + "/." + fs::path(path).filename().string() + ".tmp-" + randomSuffix();
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) {
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  tmp_ = parentOf(path_) + "/." + fs::path(path_).filename().string() + ".tmp-" + randomSuffix();
+  fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
     throw Error(QCoreApplication::translate("lb::AtomicFile", "%1: cannot write: %2")
-                    .arg(QString::fromStdString(path), QString::fromStdString(errnoText(errno)))
+                    .arg(QString::fromStdString(path_), QString::fromStdString(errnoText(errno)))
                     .toStdString());
   }
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (fd_ >= 0) {
+    ::close(fd_);
+    ::unlink(tmp_.c_str());
+  }
+}
+
+void AtomicFileWriter::fail(const char* what, int err) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(tmp_.c_str());
+  throw Error(QCoreApplication::translate("lb::AtomicFile", what)
+                  .arg(QString::fromStdString(path_), QString::fromStdString(errnoText(err)))
+                  .toStdString());
+}
+
+void AtomicFileWriter::write(std::span<const uint8_t> bytes) {
+  writeAt(size_, bytes);
+}
+
+void AtomicFileWriter::writeAt(uint64_t offset, std::span<const uint8_t> bytes) {
+  if (fd_ < 0) fail(QT_TRANSLATE_NOOP("lb::AtomicFile", "%1: cannot write: %2"), EBADF);
   size_t done = 0;
   while (done < bytes.size()) {
-    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    const ssize_t n =
+        ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
     if (n < 0) {
       if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw Error(QCoreApplication::translate("lb::AtomicFile", "%1: cannot write: %2")
-                      .arg(QString::fromStdString(path), QString::fromStdString(errnoText(err)))
-                      .toStdString());
+      fail(QT_TRANSLATE_NOOP("lb::AtomicFile", "%1: cannot write: %2"), errno);
     }
     done += static_cast<size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  size_ = std::max<uint64_t>(size_, offset + bytes.size());
+}
+
+void AtomicFileWriter::commit() {
+  if (fd_ < 0) fail(QT_TRANSLATE_NOOP("lb::AtomicFile", "%1: cannot write: %2"), EBADF);
+  if (::fsync(fd_) != 0) fail(QT_TRANSLATE_NOOP("lb::AtomicFile", "%1: cannot write: %2"), errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
+    ::unlink(tmp_.c_str());
+    fd_ = -1;
     throw Error(QCoreApplication::translate("lb::AtomicFile", "%1: cannot write: %2")
-                    .arg(QString::fromStdString(path), QString::fromStdString(errnoText(err)))
+                    .arg(QString::fromStdString(path_), QString::fromStdString(errnoText(err)))
                     .toStdString());
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const int err = errno;
-    ::unlink(tmp.c_str());
+    ::unlink(tmp_.c_str());
     throw Error(QCoreApplication::translate("lb::AtomicFile", "%1: cannot replace: %2")
-                    .arg(QString::fromStdString(path), QString::fromStdString(errnoText(err)))
+                    .arg(QString::fromStdString(path_), QString::fromStdString(errnoText(err)))
                     .toStdString());
   }
-  fsyncDirectory(dir);
+  fsyncDirectory(parentOf(path_));
+}
+
+void writeFileAtomic(const std::string& path, std::span<const uint8_t> bytes) {
+  AtomicFileWriter out(path);
+  out.write(bytes);
+  out.commit();
 }
 
 void writeFileAtomic(const std::string& path, std::string_view text) {

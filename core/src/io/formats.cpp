@@ -114,7 +114,7 @@ Frame readFrameFile(const std::string& path, const ReadOptions& options) {
       frame = parseCsv(read(), path);
       break;
     case FileFormat::KittiBin:
-      frame = parseKittiBin(read(), path);
+      frame = io::readKittiBinFile(path);  // in chunks: tiles run to 100 M points
       break;
     case FileFormat::Laz:
       throw Error(io::lazRefusalMessage(path));
@@ -144,6 +144,22 @@ void writeFrameFile(const std::string& path, const Frame& frame, FileFormat form
                     .arg(labels.size())
                     .arg(frame.size())
                     .toStdString());
+  }
+  // LAS and KITTI are streamed to the file in chunks (no second copy of a large cloud in memory).
+  if (format == FileFormat::Las || format == FileFormat::KittiBin) {
+    try {
+      if (format == FileFormat::Las)
+        io::writeLasFile(path, frame, labels, options);
+      else
+        io::writeKittiBinFile(path, frame);
+    } catch (const UsageError&) {
+      throw;
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      if (startsWith(what, path + ": ")) throw;  // the file's own error already names it
+      throw Error(path + ": " + what);
+    }
+    return;
   }
   std::vector<uint8_t> bytes;
   const PcdEncoding pcd = !options.binary      ? PcdEncoding::Ascii

@@ -16,6 +16,7 @@
 
 #include "lidarbench/error.h"
 #include "lidarbench/frame.h"
+#include "lidarbench/io/formats.h"
 
 namespace lb::io {
 
@@ -136,6 +137,13 @@ class LineCursor {
   size_t pos_;
   size_t line_ = 0;
 };
+
+// Large files read and written in chunks, never whole in memory (readFrameFile / writeFrameFile use them;
+// the results and messages equal those of the in-memory parse/encode functions).
+Frame readKittiBinFile(const std::string& path);
+void writeKittiBinFile(const std::string& path, const Frame& frame);
+void writeLasFile(const std::string& path, const Frame& frame, std::span<const uint32_t> labels,
+                  const WriteOptions& options);
 
 // Splits on runs of spaces and tabs (PCD, PLY headers and ASCII data).
 void splitWhitespace(std::string_view s, std::vector<std::string_view>& out);

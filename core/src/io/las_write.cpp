@@ -11,6 +11,7 @@
 
 #include "io/io_util.h"
 #include "io/las_layout.h"
+#include "lidarbench/atomic_file.h"
 #include "lidarbench/build_info.h"
 #include "lidarbench/class_table.h"
 #include "lidarbench/io/formats.h"
@@ -58,10 +59,38 @@ bool fitOffsets(const io::Bounds3& b, const Vec3d& scale, Vec3d& offset, bool ke
   return true;
 }
 
-}  // namespace
+// Where the encoded file goes, front to back; the header is written first as a placeholder and again
+// once the points are (counts and bounds are only known then).
+class LasSink {
+ public:
+  virtual ~LasSink() = default;
+  virtual void write(std::span<const uint8_t> bytes) = 0;
+  virtual void writeAt(uint64_t offset, std::span<const uint8_t> bytes) = 0;
+};
 
-std::vector<uint8_t> encodeLas(const Frame& frame, std::span<const uint32_t> labels,
-                               const WriteOptions& options) {
+class VectorSink : public LasSink {
+ public:
+  void write(std::span<const uint8_t> b) override { bytes.insert(bytes.end(), b.begin(), b.end()); }
+  void writeAt(uint64_t offset, std::span<const uint8_t> b) override {
+    std::copy(b.begin(), b.end(), bytes.begin() + static_cast<ptrdiff_t>(offset));
+  }
+  std::vector<uint8_t> bytes;
+};
+
+class FileSink : public LasSink {
+ public:
+  explicit FileSink(AtomicFileWriter& out) : out_(out) {}
+  void write(std::span<const uint8_t> b) override { out_.write(b); }
+  void writeAt(uint64_t offset, std::span<const uint8_t> b) override { out_.writeAt(offset, b); }
+
+ private:
+  AtomicFileWriter& out_;
+};
+
+constexpr size_t kChunkPoints = 1 << 15;  // points encoded per write
+
+void writeLas(const Frame& frame, std::span<const uint32_t> labels, const WriteOptions& options,
+              LasSink& sink) {
   const size_t n = frame.size();
   if (!labels.empty() && labels.size() != n)
     throw Error(QCoreApplication::translate("lb::Las", "%1 labels for %2 points")
@@ -151,12 +180,22 @@ std::vector<uint8_t> encodeLas(const Frame& frame, std::span<const uint32_t> lab
     if (*mn >= 0.0f && *mx <= 1.0f && fractional) intensityScale = 65535.0f;
   }
 
-  std::vector<uint8_t> points(n * recordLength, 0);
+  size_t vlrBytes = 0;
+  for (const auto& v : vlrs) vlrBytes += v.size();
+  const uint64_t pointOffset = header.size() + vlrBytes;
+  if (pointOffset > UINT32_MAX)
+    throw Error(
+        QCoreApplication::translate("lb::Las", "the VLRs are too large for a LAS header").toStdString());
+  sink.write(header);  // a placeholder, completed below
+  for (const auto& v : vlrs) sink.write(v);
+
+  std::vector<uint8_t> points(std::min(n, kChunkPoints) * recordLength);
   uint64_t byReturn[15] = {};
   io::Bounds3 written;
   const int maxReturn = rec.extended ? 15 : 7;
   for (size_t i = 0; i < n; ++i) {
-    uint8_t* p = points.data() + i * recordLength;
+    if (i % kChunkPoints == 0) std::fill(points.begin(), points.end(), uint8_t(0));
+    uint8_t* p = points.data() + (i % kChunkPoints) * recordLength;
     const uint8_t* raw = rawPoint ? rawPoint->data.data() + i * rec.minSize : nullptr;
     if (raw) std::copy_n(raw, rec.minSize, p);
     const float rel[3] = {frame.x[i], frame.y[i], frame.z[i]};
@@ -232,15 +271,11 @@ std::vector<uint8_t> encodeLas(const Frame& frame, std::span<const uint32_t> lab
     } else if (extraBytes == 2) {
       io::storeLE<uint16_t>(p + rec.minSize, frame.ring[i]);
     }
+    if (i % kChunkPoints == kChunkPoints - 1 || i + 1 == n)
+      sink.write(std::span<const uint8_t>(points.data(), (i % kChunkPoints + 1) * recordLength));
   }
 
   // Header: copy of the source's (or a fresh one), every count, offset and bound recomputed.
-  size_t vlrBytes = 0;
-  for (const auto& v : vlrs) vlrBytes += v.size();
-  const uint64_t pointOffset = header.size() + vlrBytes;
-  if (pointOffset > UINT32_MAX)
-    throw Error(
-        QCoreApplication::translate("lb::Las", "the VLRs are too large for a LAS header").toStdString());
   uint8_t* h = header.data();
   std::copy_n("LASF", 4, h);
   if (!fromLas) {
@@ -283,7 +318,7 @@ std::vector<uint8_t> encodeLas(const Frame& frame, std::span<const uint32_t> lab
     io::storeLE<double>(h + kMaxX + 16 * size_t(k), written.empty() ? 0.0 : written.hi[size_t(k)]);
     io::storeLE<double>(h + kMaxX + 16 * size_t(k) + 8, written.empty() ? 0.0 : written.lo[size_t(k)]);
   }
-  const uint64_t pointsEnd = pointOffset + points.size();
+  const uint64_t pointsEnd = pointOffset + uint64_t(n) * recordLength;
   std::vector<io::LasVlr> evlrList;
   if (!evlrs.empty()) evlrList = io::parseLasRecords(evlrs, -1, true, frame.sourceName);
   evlrs.resize(evlrList.empty() ? 0 : evlrList.back().start + evlrList.back().size);  // whole records only
@@ -306,12 +341,27 @@ std::vector<uint8_t> encodeLas(const Frame& frame, std::span<const uint32_t> lab
     for (int k = 0; k < 15; ++k) io::storeLE<uint64_t>(h + kByReturn64 + 8 * size_t(k), byReturn[k]);
   }
 
-  io::ByteWriter out(pointsEnd + evlrs.size());
-  out.putBytes(header.data(), header.size());
-  for (const auto& v : vlrs) out.putBytes(v.data(), v.size());
-  out.putBytes(points.data(), points.size());
-  if (minor >= 3) out.putBytes(evlrs.data(), evlrs.size());
-  return out.take();
+  if (minor >= 3) sink.write(evlrs);
+  sink.writeAt(0, header);
 }
+
+}  // namespace
+
+std::vector<uint8_t> encodeLas(const Frame& frame, std::span<const uint32_t> labels,
+                               const WriteOptions& options) {
+  VectorSink sink;
+  writeLas(frame, labels, options, sink);
+  return std::move(sink.bytes);
+}
+
+namespace io {
+void writeLasFile(const std::string& path, const Frame& frame, std::span<const uint32_t> labels,
+                  const WriteOptions& options) {
+  AtomicFileWriter out(path);
+  FileSink sink(out);
+  writeLas(frame, labels, options, sink);
+  out.commit();
+}
+}  // namespace io
 
 }  // namespace lb

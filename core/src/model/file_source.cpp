@@ -1,4 +1,5 @@
-// A single point-cloud file as a one-frame Recording; LAS classification (or a CSV label column) is its truth.
+// A single point-cloud file as a one-frame Recording; LAS classification (or a CSV label column) is its
+// truth.
 #include <QCoreApplication>
 
 #include "lidarbench/error.h"
@@ -16,12 +17,23 @@ class FileSource : public FrameSource {
   Kind kind() const override { return Kind::Recording; }
   std::string name() const override { return path_; }
   std::optional<int64_t> frameCount() const override { return 1; }
+  // The frame read by the constructor is handed out the first time (a large tile is never held twice);
+  // later reads read the file again.
   Frame readFrame(int64_t index) override {
     if (index != 0) {
-      throw Error(QCoreApplication::translate("lb::Source", "%1: frame %2 does not exist (the file holds one frame)")
-                      .arg(QString::fromStdString(path_)).arg(index).toStdString());
+      throw Error(
+          QCoreApplication::translate("lb::Source", "%1: frame %2 does not exist (the file holds one frame)")
+              .arg(QString::fromStdString(path_))
+              .arg(index)
+              .toStdString());
     }
-    return frame_;
+    if (!taken_) {
+      taken_ = true;
+      return std::move(frame_);
+    }
+    Frame f = readFrameFile(path_);
+    f.index = 0;
+    return f;
   }
   std::optional<FrameLabels> truth(const Frame& frame) override {
     if (!frame.has(Frame::kLabels)) return std::nullopt;
@@ -31,6 +43,7 @@ class FileSource : public FrameSource {
  private:
   std::string path_;
   Frame frame_;
+  bool taken_ = false;
 };
 
 }  // namespace

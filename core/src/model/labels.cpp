@@ -94,15 +94,21 @@ std::vector<uint32_t> loadLabelFile(const std::string& path, int64_t expectedPoi
 }
 
 void saveLabelFile(const std::string& path, std::span<const uint32_t> labels) {
-  std::vector<uint8_t> bytes(labels.size() * 4);
-  for (size_t i = 0; i < labels.size(); ++i) {
-    const uint32_t v = labels[i];
-    bytes[4 * i] = uint8_t(v);
-    bytes[4 * i + 1] = uint8_t(v >> 8);
-    bytes[4 * i + 2] = uint8_t(v >> 16);
-    bytes[4 * i + 3] = uint8_t(v >> 24);
+  AtomicFileWriter out(path);
+  constexpr size_t kChunk = 1 << 16;  // labels per write: a large tile's labels are never copied whole
+  std::vector<uint8_t> bytes(std::min(labels.size(), kChunk) * 4);
+  for (size_t first = 0; first < labels.size(); first += kChunk) {
+    const size_t count = std::min(kChunk, labels.size() - first);
+    for (size_t k = 0; k < count; ++k) {
+      const uint32_t v = labels[first + k];
+      bytes[4 * k] = uint8_t(v);
+      bytes[4 * k + 1] = uint8_t(v >> 8);
+      bytes[4 * k + 2] = uint8_t(v >> 16);
+      bytes[4 * k + 3] = uint8_t(v >> 24);
+    }
+    out.write(std::span<const uint8_t>(bytes.data(), count * 4));
   }
-  writeFileAtomic(path, bytes);
+  out.commit();
 }
 
 std::vector<Object> parseObjectsYaml(const std::string& text, const ClassTable& classes,
