@@ -25,6 +25,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkTexture.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <QCoreApplication>
@@ -137,9 +138,10 @@ struct Scene::Impl {
   vtkNew<vtkPoints> cloudPoints;
   vtkNew<vtkFloatArray> cloudXyz;
   vtkNew<vtkUnsignedCharArray> cloudColors;
-  vtkNew<vtkIdTypeArray> cloudConnectivity;
+  // 32-bit vertex ids (half the memory of vtkIdType; a frame holds far fewer than 2^31 points).
+  vtkNew<vtkTypeInt32Array> cloudConnectivity;
   vtkNew<vtkCellArray> cloudVerts;
-  vtkNew<vtkIdTypeArray> lodConnectivity;
+  vtkNew<vtkTypeInt32Array> lodConnectivity;
   vtkNew<vtkCellArray> lodVerts;
   bool interacting = false;
   bool lodValid = false;
@@ -282,8 +284,8 @@ struct Scene::Impl {
     }
     const size_t count = subsetActive ? shown.size() : n;
     cloudConnectivity->SetNumberOfValues(static_cast<vtkIdType>(count));
-    vtkIdType* ids = cloudConnectivity->GetPointer(0);
-    for (size_t i = 0; i < count; ++i) ids[i] = subsetActive ? shown[i] : static_cast<vtkIdType>(i);
+    int32_t* ids = cloudConnectivity->GetPointer(0);
+    for (size_t i = 0; i < count; ++i) ids[i] = static_cast<int32_t>(subsetActive ? shown[i] : i);
     cloudVerts->SetData(1, cloudConnectivity);
     cloudVerts->Modified();
     lodValid = false;
@@ -298,8 +300,8 @@ struct Scene::Impl {
       const vtkIdType stride =
           (count + static_cast<vtkIdType>(lodPoints) - 1) / static_cast<vtkIdType>(lodPoints);
       lodConnectivity->SetNumberOfValues((count + stride - 1) / stride);
-      const vtkIdType* all = cloudConnectivity->GetPointer(0);
-      vtkIdType* ids = lodConnectivity->GetPointer(0);
+      const int32_t* all = cloudConnectivity->GetPointer(0);
+      int32_t* ids = lodConnectivity->GetPointer(0);
       for (vtkIdType i = 0, k = 0; i < count; i += stride) ids[k++] = all[i];
       lodVerts->SetData(1, lodConnectivity);
       lodVerts->Modified();
