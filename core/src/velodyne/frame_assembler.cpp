@@ -36,8 +36,8 @@ struct FrameBuffers {
   size_t length = 0;  // size() of every array
   bool withSlots = false;
 
-  // Lengthening steps within the capacity: resize()'s zero fill then touches memory that is written right
-  // after, instead of a separate pass over a cold buffer.
+  // Lengthening steps within the capacity: growTo()'s zero fill then touches memory that is written right
+  // after, instead of a separate pass over a cold buffer (only new buffers grow; recycled ones have room).
   static constexpr size_t kStep = 8192;
 
   template <class F>

@@ -70,6 +70,7 @@ struct LiveSource::Impl {
   mutable std::mutex mutex;
   std::condition_variable ready;
   std::deque<AssembledFrame> queue;
+  std::vector<AssembledFrame> returned;  // frames the consumer is done with, for the assembler's pool
   bool ended = false;
   std::deque<double> latencies;
   Counters decoderCounters;
@@ -86,10 +87,14 @@ struct LiveSource::Impl {
     if (done.empty()) return;
     const int64_t nowNs = detail::realtimeNs();
     std::lock_guard<std::mutex> lock(mutex);
+    // The assembler is only used from this thread: frames come back to its pool here.
+    for (AssembledFrame& f : returned) assembler.recycle(std::move(f));
+    returned.clear();
     for (AssembledFrame& f : done) {
       const double duration = (f.lastDeviceTimeUs - f.firstDeviceTimeUs) * 1e-6;
       if (!f.frame.partial && duration > 0.01) rotationHz = 1.0 / duration;
       if (queue.size() >= options.queueFrames) {
+        assembler.recycle(std::move(queue.front()));
         queue.pop_front();
         ++framesDropped;
       }
@@ -186,6 +191,8 @@ FrameSource::Status LiveSource::nextFrame(AssembledFrame& out, std::chrono::mill
   if (d_->stopped.load()) return Status::End;
   if (!any || d_->queue.empty()) return d_->ended ? Status::End : Status::Timeout;
   if (d_->queue.size() > 1) ++d_->framesLate;  // a newer frame is already waiting behind this one
+  // The frame `out` held is replaced: its arrays go back to the decoder (a few at a time).
+  if (out.frame.x.capacity() > 0 && d_->returned.size() < 3) d_->returned.push_back(std::move(out));
   out = std::move(d_->queue.front());
   d_->queue.pop_front();
   ++d_->framesDelivered;
@@ -194,8 +201,9 @@ FrameSource::Status LiveSource::nextFrame(AssembledFrame& out, std::chrono::mill
 
 FrameSource::Status LiveSource::nextFrame(Frame& out, std::chrono::milliseconds timeout) {
   AssembledFrame f;
+  f.frame = std::move(out);  // recycled when a new frame replaces it, given back otherwise
   const Status s = nextFrame(f, timeout);
-  if (s == Status::Frame) out = std::move(f.frame);
+  out = std::move(f.frame);
   return s;
 }
 

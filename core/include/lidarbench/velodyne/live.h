@@ -51,6 +51,8 @@ class LiveSource : public FrameSource {
   std::string name() const override;
   std::optional<int64_t> frameCount() const override { return std::nullopt; }
   Frame readFrame(int64_t index) override;  // throws: a live source has no random access
+  // The frame `out` held is handed back to the decoder when a new one replaces it (its arrays become a
+  // later frame's: a consumer reusing one Frame keeps the decoder from allocating); untouched otherwise.
   Status nextFrame(Frame& out, std::chrono::milliseconds timeout) override;
   // As nextFrame, with the slots of the frame's points when DecoderOptions::keepSlots.
   Status nextFrame(AssembledFrame& out, std::chrono::milliseconds timeout);
