@@ -332,7 +332,8 @@ int printDigests() {
   return 0;
 }
 
-// bench_velodyne --once vlp16_dual|vlp32c: one pass over 15,080 synthetic packets, for instruction counts
+// bench_velodyne --once vlp16_dual|vlp32c: one pass over 15,080 synthetic packets (frames recycled), for
+// instruction counts
 // (valgrind --tool=callgrind counts reproducibly on a loaded machine; divide by the packet count).
 int decodeOnce(const std::string& which) {
   const bool dual = which == "vlp16_dual";
@@ -346,6 +347,7 @@ int decodeOnce(const std::string& which) {
   std::vector<AssembledFrame> frames;
   for (const auto& p : payloads) {
     a.addPacket(p, 0.0, frames);
+    for (AssembledFrame& f : frames) a.recycle(std::move(f));  // the steady state of a recycling consumer
     frames.clear();
   }
   std::printf("%zu packets, %lld points\n", payloads.size(),
