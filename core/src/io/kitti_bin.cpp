@@ -1,5 +1,7 @@
 // KITTI Velodyne .bin: headerless little-endian float32 records x, y, z, intensity (16 bytes each).
 #include <QCoreApplication>
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
