@@ -8,6 +8,7 @@
 #include <QUrl>
 #include <QWidget>
 
+#include "lidarbench/io/bag.h"
 #include "lidarbench/io/formats.h"
 #include "session.h"
 
@@ -32,9 +33,9 @@ std::optional<QString> FileDropHandler::refusalReason(const QString& path) {
   if (!info.exists()) return tr("%1: no such file or directory").arg(path);
   if (info.isDir()) return std::nullopt;  // openSource says whether it is a dataset root
   const std::string p = path.toStdString();
-  if (isSessionFile(p) || detectFormat(p) != FileFormat::Unknown) return std::nullopt;
+  if (isSessionFile(p) || detectFormat(p) != FileFormat::Unknown || isBagSource(p)) return std::nullopt;
   return tr("%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; "
-            "captures: pcap; dataset folders; session files)")
+            "captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)")
       .arg(path);
 }
 

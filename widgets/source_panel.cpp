@@ -132,7 +132,7 @@ void SourcePanel::openFiles() {
   const QStringList files =
       QFileDialog::getOpenFileNames(this, tr("Open point clouds"), QString(),
                                     tr("Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin "
-                                       "*.pcap *.yaml *.yml);;All files (*)"));
+                                       "*.pcap *.db3 *.mcap *.yaml *.yml);;All files (*)"));
   if (files.isEmpty()) return;
   // Several files are opened as the first one (a folder of frames is a dataset root).
   request(files.first());
@@ -144,8 +144,10 @@ void SourcePanel::openDirectory() {
 }
 
 void SourcePanel::openCapture() {
-  const QString file = QFileDialog::getOpenFileName(this, tr("Open a Velodyne capture"), QString(),
-                                                    tr("Captures (*.pcap);;All files (*)"));
+  const QString file =
+      QFileDialog::getOpenFileName(this, tr("Open a Velodyne capture"), QString(),
+                                   tr("Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All "
+                                      "files (*)"));
   if (!file.isEmpty()) request(file);
 }
 

@@ -1,5 +1,6 @@
 // Smoke test under Xvfb: `lidarbench` with no argument starts on its default (sim:conveyor), reaches a
 // rendered frame and quits cleanly. The same with a file SOURCE, which every build can read.
+#include <QFileInfo>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -48,6 +49,17 @@ class TestWidgetsSmoke : public QObject {
     const Run r = runGui({QString::fromStdString(root)});
     QVERIFY2(r.normalExit && r.exitCode == 0, qPrintable(r.err));
     QVERIFY2(r.err.contains(QLatin1String("first frame rendered")), qPrintable(r.err));
+  }
+
+  // A ROS 2 bag (the VLS-128 test bag folder) opens in the GUI and its first frame reaches the screen.
+  void bagSourceReachesAFrame() {
+    const std::string meta = test::testData("rosbag2/vls128/metadata.yaml");
+    QVERIFY2(!meta.empty(), "tests/data/rosbag2/vls128 is missing");
+    const Run r = runGui({QFileInfo(QString::fromStdString(meta)).absolutePath()});
+    QVERIFY2(r.normalExit && r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.err.contains(QLatin1String("first frame rendered")) &&
+                 r.err.contains(QLatin1String("135097 points")),
+             qPrintable(r.err));
   }
 
   void defaultStartReachesAFrame() {
