@@ -38,6 +38,7 @@
 #include "stage_view.h"
 #include "timeline.h"
 #include "timing_panel.h"
+#include "tune/tune_dock.h"
 
 namespace lb {
 
@@ -138,6 +139,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, Options options, QWidget*
   resize(1400, 900);
   rebuildRecentMenu();
   labels_ = new LabelController(this);  // before restoreState: its docks and toolbar are in the saved layout
+  tune_ = installTuneDock(this);
   restoreGeometry(settings.value(QStringLiteral("geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("windowState")).toByteArray());
 }

@@ -27,6 +27,7 @@ class SourcePanel;
 class StageView;
 class Timeline;
 class TimingPanel;
+class TunePanel;
 struct SourceOptions;
 struct Session;
 
@@ -72,6 +73,7 @@ class MainWindow : public QMainWindow {
   TimingPanel* timingPanel() const { return timingPanel_; }
   PipelineController* controller() const { return controller_; }
   LabelController* labelController() const { return labels_; }
+  TunePanel* tunePanel() const { return tune_; }  // the Tune dock (tune/tune_dock.h)
   // Keeps the last `frames` frames on screen as one cloud (1 = off).
   void setAccumulation(int frames);
   int64_t framesShown() const { return framesShown_; }
@@ -110,6 +112,7 @@ class MainWindow : public QMainWindow {
   TimingPanel* timingPanel_ = nullptr;
   PipelineController* controller_ = nullptr;
   LabelController* labels_ = nullptr;  // labeling: Edit and Label menus, docks, tools
+  TunePanel* tune_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QMenu* panelsMenu_ = nullptr;
   QMenu* recentMenu_ = nullptr;

@@ -29,7 +29,14 @@ add_library(lidarbench_widgets STATIC
   file_drop.cpp file_drop.h
   source_loader.cpp source_loader.h
   batch_run.cpp batch_run.h
-  orbit_benchmark.cpp orbit_benchmark.h)
+  orbit_benchmark.cpp orbit_benchmark.h
+  tune/tune_dock.cpp tune/tune_dock.h
+  tune/tune_vary_row.cpp tune/tune_vary_row.h
+  tune/tune_results.cpp tune/tune_results.h
+  tune/tune_plot.cpp tune/tune_plot.h
+  tune/tune_job.cpp tune/tune_job.h
+  tune/tune_frames.cpp tune/tune_frames.h
+  tune/tune_apply_command.cpp tune/tune_apply_command.h)
 target_include_directories(lidarbench_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lidarbench_widgets
   PUBLIC lidarbench_render lidarbench_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets

@@ -7,7 +7,7 @@ set(LB_RENDER_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::Comm
     VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2)
 
 add_library(lidarbench_render STATIC point_colors.cpp scene.cpp image.cpp charts.cpp point_colors.h scene.h image.h
-            charts.h)
+            charts.h tune_chart.cpp tune_chart.h)
 target_include_directories(lidarbench_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lidarbench_render PUBLIC lidarbench_core PRIVATE ${LB_RENDER_VTK} lb_warnings)
 lb_system_includes(lidarbench_render ${LB_RENDER_VTK})
