@@ -10,6 +10,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -163,6 +164,10 @@ class TestWidgetsTune : public QObject {
     QCOMPARE(loaded.parameters.getDouble("z_max"), std::get<double>(best->values[0]));
     QVERIFY(QFile::remove(preset));
 
+    // The window filling the screen (1920x1080 for the README's screenshot), the chart redrawn.
+    w_->resize(w_->screen()->availableGeometry().size());
+    QTest::qWait(200);
+    tune->plot()->repaint();
     w_->grab().save(QString::fromStdString(outputDir() + "/tune_dock.png"));
   }
 

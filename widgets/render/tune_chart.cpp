@@ -72,7 +72,7 @@ struct TuneChart::Impl {
       c->GetTitleProperties()->SetFontSize(15);
       c->GetTitleProperties()->SetColor(0.1, 0.1, 0.1);
     }
-    curve->SetShowLegend(true);
+    curve->SetShowLegend(false);  // one series: the title names it, the best point is the diamond
     heat->SetShowLegend(true);
     colors->SetNanColor(0.82, 0.82, 0.82);
   }
@@ -161,7 +161,18 @@ void TuneChart::setCurve(std::vector<TuneCurvePoint> points, const TuneChartText
     }
   }
   bottom->SetTitle(texts.xTitle);
-  chart->GetAxis(vtkAxis::LEFT)->SetTitle(texts.yTitle);
+  vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
+  if (points.empty()) {
+    left->SetBehavior(vtkAxis::AUTO);
+  } else {
+    // Markers at the extremes stay inside the frame: 8 % of the span above and below.
+    const auto [lo, hi] = std::minmax_element(points.begin(), points.end(),
+                                              [](const auto& a, const auto& b) { return a.y < b.y; });
+    const double margin = hi->y > lo->y ? 0.08 * (hi->y - lo->y) : std::max(0.05, std::abs(hi->y) * 0.1);
+    left->SetBehavior(vtkAxis::FIXED);
+    left->SetRange(lo->y - margin, hi->y + margin);
+  }
+  left->SetTitle(texts.yTitle);
   chart->SetTitle(texts.title);
   d_->size = points.size();
 }

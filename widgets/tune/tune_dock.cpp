@@ -47,6 +47,11 @@ const char* const kMetricTexts[] = {"points.f1", "points.iou", "objects.accuracy
 QString q(const std::string& s) {
   return QString::fromStdString(s);
 }
+QLabel* buddyLabel(const QString& text, QWidget* buddy) {
+  auto* label = new QLabel(text);
+  label->setBuddy(buddy);
+  return label;
+}
 QString formatObjective(const std::optional<double>& v) {
   return v ? QString::number(*v, 'f', 4) : QStringLiteral("—");
 }
@@ -66,7 +71,8 @@ QString defaultClass(const PluginInfo& info) {
 TunePanel::TunePanel(MainWindow* window, QWidget* parent) : QWidget(parent), window_(window) {
   setObjectName(QStringLiteral("tunePanel"));
   undo_ = new QUndoStack(this);
-  auto* splitter = new QSplitter(Qt::Vertical);
+  splitter_ = new QSplitter(Qt::Vertical);
+  QSplitter* splitter = splitter_;
   splitter->addWidget(buildControls());
   splitter->addWidget(buildResults());
   splitter->setStretchFactor(1, 1);
@@ -98,7 +104,7 @@ QWidget* TunePanel::buildControls() {
   for (int i = 0; i < 2; ++i) {
     vary_[i] = new TuneVaryRow(i == 1);
     vary_[i]->setObjectName(QStringLiteral("tuneVary%1").arg(i + 1));
-    form->addRow(i == 0 ? tr("&Vary:") : tr("&And:"), vary_[i]);
+    form->addRow(buddyLabel(i == 0 ? tr("&Vary:") : tr("&And:"), vary_[i]->keyBox()), vary_[i]);
   }
   metric_ = new QComboBox;
   metric_->setObjectName(QStringLiteral("tuneMetric"));
@@ -114,7 +120,7 @@ QWidget* TunePanel::buildControls() {
   objective->addWidget(metric_, 1);
   objective->addWidget(new QLabel(tr("of")));
   objective->addWidget(class_, 1);
-  form->addRow(tr("&Objective:"), objective);
+  form->addRow(buddyLabel(tr("&Objective:"), metric_), objective);
 
   frames_ = new QComboBox;
   frames_->setObjectName(QStringLiteral("tuneFrames"));
@@ -132,7 +138,7 @@ QWidget* TunePanel::buildControls() {
   auto* frames = new QHBoxLayout;
   frames->addWidget(frames_, 1);
   frames->addWidget(frameLimit_);
-  form->addRow(tr("&Frames:"), frames);
+  form->addRow(buddyLabel(tr("&Frames:"), frames_), frames);
   connect(frames_, &QComboBox::currentIndexChanged, this,
           [this](int i) { frameLimit_->setEnabled(i == static_cast<int>(FrameChoice::Source)); });
   frames_->setCurrentIndex(static_cast<int>(FrameChoice::Source));
@@ -151,7 +157,7 @@ QWidget* TunePanel::buildControls() {
   auto* search = new QHBoxLayout;
   search->addWidget(search_, 1);
   search->addWidget(maxMs_);
-  form->addRow(tr("&Search:"), search);
+  form->addRow(buddyLabel(tr("&Search:"), search_), search);
   roi_ = new QLineEdit;
   roi_->setObjectName(QStringLiteral("tuneRoi"));
   roi_->setPlaceholderText(tr("everything (e.g. channels>=6 or range:0-30)"));
@@ -207,10 +213,23 @@ QWidget* TunePanel::buildResults() {
   savePreset_ = new QPushButton(tr("Save as &Preset…"));
   savePreset_->setObjectName(QStringLiteral("tuneSavePreset"));
   savePreset_->setToolTip(tr("Write the selected combination (else the best) as a preset YAML"));
+  // Short buttons; the step they undo or redo is in the tooltip (and in the Edit menu).
   undoButton_ = new QToolButton;
-  undoButton_->setDefaultAction(undo_->createUndoAction(this, tr("Undo")));
+  undoButton_->setObjectName(QStringLiteral("tuneUndo"));
+  undoButton_->setText(tr("Undo"));
   redoButton_ = new QToolButton;
-  redoButton_->setDefaultAction(undo_->createRedoAction(this, tr("Redo")));
+  redoButton_->setObjectName(QStringLiteral("tuneRedo"));
+  redoButton_->setText(tr("Redo"));
+  undoButton_->setEnabled(false);
+  redoButton_->setEnabled(false);
+  connect(undoButton_, &QToolButton::clicked, undo_, &QUndoStack::undo);
+  connect(redoButton_, &QToolButton::clicked, undo_, &QUndoStack::redo);
+  connect(undo_, &QUndoStack::canUndoChanged, undoButton_, &QToolButton::setEnabled);
+  connect(undo_, &QUndoStack::canRedoChanged, redoButton_, &QToolButton::setEnabled);
+  connect(undo_, &QUndoStack::undoTextChanged, undoButton_,
+          [this](const QString& t) { undoButton_->setToolTip(tr("Undo %1 (Ctrl+Z)").arg(t)); });
+  connect(undo_, &QUndoStack::redoTextChanged, redoButton_,
+          [this](const QString& t) { redoButton_->setToolTip(tr("Redo %1 (Ctrl+Shift+Z)").arg(t)); });
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(savePreset_);
   buttons->addStretch(1);
@@ -272,6 +291,11 @@ void TunePanel::tuneParameter(const QString& key) {
     d->raise();
   }
   vary_[0]->loBox()->setFocus();
+}
+
+void TunePanel::setWide(bool wide) {
+  // Wide (top or bottom area): controls, chart and table side by side; narrow: stacked.
+  splitter_->setOrientation(wide ? Qt::Horizontal : Qt::Vertical);
 }
 
 QDockWidget* TunePanel::dock() const {
@@ -489,6 +513,7 @@ void TunePanel::onFinished() {
                                      : std::nullopt);
   setRunning(false);
   redraw();
+  table_->resizeColumnsToContents();
   const double seconds = static_cast<double>(clock_.elapsed()) / 1000.0;
   const int n = static_cast<int>(outcome.rows.size());
   if (outcome.best) {
@@ -623,6 +648,12 @@ TunePanel* installTuneDock(MainWindow* window) {
   auto* panel = new TunePanel(window);
   dock->setWidget(panel);
   window->addAnalysisDock(dock);
+  // Under the 3D view by default: the chart and the table want width (a saved layout overrides this).
+  window->addDockWidget(Qt::BottomDockWidgetArea, dock);
+  QObject::connect(dock, &QDockWidget::dockLocationChanged, panel, [panel](Qt::DockWidgetArea area) {
+    panel->setWide(area == Qt::BottomDockWidgetArea || area == Qt::TopDockWidgetArea);
+  });
+  panel->setWide(true);
   dock->hide();  // opened from Algorithm > Tune… (a saved layout may show it)
   QMenu* algo = standardMenu(window, StandardMenu::Algorithm, TunePanel::tr("&Algorithm"));
   QAction* tune = new QAction(TunePanel::tr("&Tune…"), algo);

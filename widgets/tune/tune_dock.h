@@ -22,6 +22,7 @@ class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class QSplitter;
 class QTableWidget;
 class QTimer;
 class QToolButton;
@@ -68,6 +69,8 @@ class TunePanel : public QWidget {
   const TuneResults& results() const { return results_; }
   QString lastError() const { return error_; }
   QString statusText() const;
+  // Side by side (a top or bottom dock) or stacked (left or right).
+  void setWide(bool wide);
 
  public Q_SLOTS:
   // Shows the dock with `key` as the (first) varied parameter, its range reset from the schema.
@@ -118,6 +121,7 @@ class TunePanel : public QWidget {
   QTableWidget* table_ = nullptr;
   QUndoStack* undo_ = nullptr;
   QTimer* redrawTimer_ = nullptr;
+  QSplitter* splitter_ = nullptr;
   QTimer* pluginTimer_ = nullptr;
   std::unique_ptr<TuneJob> job_;
   TuneResults results_;

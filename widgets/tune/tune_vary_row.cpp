@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -46,7 +47,8 @@ TuneVaryRow::TuneVaryRow(bool optional, QWidget* parent)
       list_(new QLineEdit),
       count_(new QLabel) {
   keyBox_->setObjectName(QStringLiteral("tuneKey"));
-  keyBox_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  keyBox_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  keyBox_->setMinimumContentsLength(24);
   modeBox_->setObjectName(QStringLiteral("tuneMode"));
   modeBox_->addItem(tr("Range"));
   modeBox_->addItem(tr("List"));
@@ -72,12 +74,14 @@ TuneVaryRow::TuneVaryRow(bool optional, QWidget* parent)
   pages_->addWidget(range);
   pages_->addWidget(list_);
 
-  auto* layout = new QHBoxLayout(this);
+  // The key on its own line (parameter labels are long), its values under it.
+  auto* layout = new QGridLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(keyBox_, 2);
-  layout->addWidget(modeBox_);
-  layout->addWidget(pages_, 4);
-  layout->addWidget(count_);
+  layout->addWidget(keyBox_, 0, 0);
+  layout->addWidget(modeBox_, 0, 1);
+  layout->addWidget(count_, 0, 2);
+  layout->addWidget(pages_, 1, 0, 1, 3);
+  layout->setColumnStretch(0, 1);
 
   connect(keyBox_, &QComboBox::currentIndexChanged, this, [this] {
     resetValues();
