@@ -30,7 +30,7 @@ add_library(lidarbench_widgets STATIC
   source_loader.cpp source_loader.h
   batch_run.cpp batch_run.h
   orbit_benchmark.cpp orbit_benchmark.h
-  tune/tune_dock.cpp tune/tune_dock.h
+  tune/tune_dock.cpp tune/tune_dock.h tune/tune_dock_ui.cpp
   tune/tune_vary_row.cpp tune/tune_vary_row.h
   tune/tune_results.cpp tune/tune_results.h
   tune/tune_plot.cpp tune/tune_plot.h
