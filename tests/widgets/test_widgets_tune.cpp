@@ -204,6 +204,37 @@ class TestWidgetsTune : public QObject {
     QVERIFY(tune->runButton()->isEnabled());
   }
 
+  void twoParametersMakeAHeatMap() {
+    QVERIFY(w_->selectPlugin(QStringLiteral("ground.plane_ransac")));
+    TunePanel* tune = openDock();
+    QVERIFY(tune);
+    tune->refreshPlugin();
+    tune->tuneParameter(QStringLiteral("distance_threshold"));
+    tune->varyRow(0)->setList(QStringLiteral("0.05,0.2"));
+    QVERIFY(tune->varyRow(1)->setKey(QStringLiteral("max_iterations")));
+    tune->varyRow(1)->setList(QStringLiteral("20,50,100"));
+    tune->framesBox()->setCurrentIndex(static_cast<int>(TunePanel::FrameChoice::OnScreen));
+    const ParameterValues before = w_->algorithmPanel()->values();
+    QSignalSpy finished(tune, &TunePanel::sweepFinished);
+    QVERIFY2(tune->startSweep(), qPrintable(tune->lastError()));
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kNoHangMs);
+    QCOMPARE(tune->table()->rowCount(), 6);
+    QVERIFY(tune->plot()->chart().heatMap());
+    QCOMPARE(tune->plot()->chart().size(), size_t(6));
+    // A click on the cell (0.2, 50) applies both values as one step.
+    QTRY_VERIFY_WITH_TIMEOUT(tune->plot()->glReady(), kNoHangMs);
+    tune->plot()->repaint();
+    const auto pixel = tune->plot()->positionOf(1, 1);
+    QVERIFY(pixel);
+    QTest::mouseClick(tune->plot(), Qt::LeftButton, {}, *pixel);
+    QCOMPARE(w_->algorithmPanel()->values().getDouble("distance_threshold"), 0.2);
+    QCOMPARE(w_->algorithmPanel()->values().getInt("max_iterations"), int64_t(50));
+    QCOMPARE(tune->undoStack()->count(), 1);
+    tune->undoStack()->undo();
+    QCOMPARE(w_->algorithmPanel()->values(), before);
+    tune->plot()->grabFramebuffer().save(QString::fromStdString(outputDir() + "/tune_heat_map.png"));
+  }
+
   void badRangeIsOneClearMessage() {
     TunePanel* tune = openDock();
     QVERIFY(tune);
