@@ -235,6 +235,19 @@ class TestWidgetsTune : public QObject {
     tune->plot()->grabFramebuffer().save(QString::fromStdString(outputDir() + "/tune_heat_map.png"));
   }
 
+  void labeledFramesOfTheSession() {
+    TunePanel* tune = openDock();
+    QVERIFY(tune);
+    tune->tuneParameter(QStringLiteral("z_max"));
+    tune->varyRow(0)->setList(QStringLiteral("-1,-0.5"));
+    tune->framesBox()->setCurrentIndex(static_cast<int>(TunePanel::FrameChoice::Labeled));
+    QSignalSpy finished(tune, &TunePanel::sweepFinished);
+    QVERIFY2(tune->startSweep(), qPrintable(tune->lastError()));
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, kNoHangMs);
+    QCOMPARE(tune->table()->rowCount(), 2);
+    QVERIFY2(tune->results().rows()[0].train.frames >= 1, qPrintable(tune->statusText()));
+  }
+
   void badRangeIsOneClearMessage() {
     TunePanel* tune = openDock();
     QVERIFY(tune);

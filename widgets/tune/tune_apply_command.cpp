@@ -19,7 +19,7 @@ QString describeParameters(const ParameterValues& values) {
 ApplyTunedParameters::ApplyTunedParameters(AlgorithmPanel* panel, QString pluginId, ParameterValues before,
                                            ParameterValues after)
     : panel_(panel), pluginId_(std::move(pluginId)), before_(std::move(before)), after_(std::move(after)) {
-  setText(QCoreApplication::translate("lb::TuneDock", "Apply tuned parameters (%1)")
+  setText(QCoreApplication::translate("lb::TunePanel", "Apply tuned parameters (%1)")
               .arg(describeParameters(after_)));
 }
 

@@ -7,12 +7,6 @@
 
 namespace lb {
 
-namespace {
-QString trTune(const char* text) {
-  return QCoreApplication::translate("lb::TuneDock", text);
-}
-}  // namespace
-
 tune::SweepFrames loadTuneFrames(const TuneFrameRequest& request) {
   tune::SweepFrames out;
   std::vector<RoiSpec> roiSpecs;
@@ -22,8 +16,10 @@ tune::SweepFrames loadTuneFrames(const TuneFrameRequest& request) {
   if (!request.live)
     source = openSource(request.source, request.options);
   else if (!request.onScreenOnly)
-    throw UsageError(
-        trTune("%1: a live source can only be tuned on the frame on screen").arg(name).toStdString());
+    throw UsageError(QCoreApplication::translate("lb::TunePanel",
+                                                 "%1: a live source can only be tuned on the frame on screen")
+                         .arg(name)
+                         .toStdString());
 
   tune::SweepFrameGroup group;
   group.source = request.source;
@@ -35,7 +31,9 @@ tune::SweepFrames loadTuneFrames(const TuneFrameRequest& request) {
   // The frame on screen is taken as shown, with the labels being edited (not re-read from the file).
   const auto addOnScreen = [&] {
     if (!request.onScreen || !request.onScreenTruth)
-      throw UsageError(trTune("the frame on screen has no labels to score against").toStdString());
+      throw UsageError(
+          QCoreApplication::translate("lb::TunePanel", "the frame on screen has no labels to score against")
+              .toStdString());
     out.frames.push_back({*request.onScreen, *request.onScreenTruth, 0});
   };
   if (request.onScreenOnly) {
@@ -47,7 +45,10 @@ tune::SweepFrames loadTuneFrames(const TuneFrameRequest& request) {
     std::optional<int64_t> count = source->frameCount();
     if (request.limit > 0) count = count ? std::min(*count, request.limit) : request.limit;
     if (!count)
-      throw UsageError(trTune("%1: an unbounded source needs a frame limit").arg(name).toStdString());
+      throw UsageError(
+          QCoreApplication::translate("lb::TunePanel", "%1: an unbounded source needs a frame limit")
+              .arg(name)
+              .toStdString());
     for (int64_t i = 0; i < *count; ++i) indices.push_back(i);
   }
   for (int64_t i : indices) {
