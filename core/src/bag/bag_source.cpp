@@ -121,13 +121,15 @@ BagSource::BagSource(std::unique_ptr<BagReader> reader, const BagSourceSpec& spe
     std::vector<BagTopic> candidates;
     for (const BagTopic& t : topics)
       if (supportedType(t.type)) candidates.push_back(t);
-    if (candidates.size() != 1)
-      throw Error(QCoreApplication::translate("lb::Bag",
-                                              candidates.empty()
-                                                  ? "%1: no point-cloud or Velodyne packet topic (topics: %2)"
-                                                  : "%1: several readable topics, choose one with "
-                                                    "bag:PATH?topic=NAME: %2")
-                      .arg(q(name_), q(topicList(topics, !candidates.empty())))
+    if (candidates.empty())
+      throw Error(
+          QCoreApplication::translate("lb::Bag", "%1: no point-cloud or Velodyne packet topic (topics: %2)")
+              .arg(q(name_), q(topicList(topics, false)))
+              .toStdString());
+    if (candidates.size() > 1)
+      throw Error(QCoreApplication::translate(
+                      "lb::Bag", "%1: several readable topics, choose one with bag:PATH?topic=NAME: %2")
+                      .arg(q(name_), q(topicList(topics, true)))
                       .toStdString());
     topic_ = candidates.front();
   }

@@ -102,14 +102,20 @@ std::vector<uint8_t> compress(const std::string& compression, std::span<const ui
   if (compression == "zstd") {
     std::vector<uint8_t> out(ZSTD_compressBound(data.size()));
     const size_t n = ZSTD_compress(out.data(), out.size(), data.data(), data.size(), 3);
-    if (ZSTD_isError(n)) throw Error("zstd: " + std::string(ZSTD_getErrorName(n)));
+    if (ZSTD_isError(n))
+      throw Error(QCoreApplication::translate("lb::Bag", "zstd compression failed (%1)")
+                      .arg(QString::fromUtf8(ZSTD_getErrorName(n)))
+                      .toStdString());
     out.resize(n);
     return out;
   }
   if (compression == "lz4") {
     std::vector<uint8_t> out(LZ4F_compressFrameBound(data.size(), nullptr));
     const size_t n = LZ4F_compressFrame(out.data(), out.size(), data.data(), data.size(), nullptr);
-    if (LZ4F_isError(n)) throw Error("lz4: " + std::string(LZ4F_getErrorName(n)));
+    if (LZ4F_isError(n))
+      throw Error(QCoreApplication::translate("lb::Bag", "lz4 compression failed (%1)")
+                      .arg(QString::fromUtf8(LZ4F_getErrorName(n)))
+                      .toStdString());
     out.resize(n);
     return out;
   }
