@@ -123,8 +123,8 @@ class TestBagVls128 : public QObject {
 
   // Done-means oracle: Nebula's frame (its settings: dual, 0.3-300 m, cut 0°). Nebula and Velodyne's ROS
   // driver interpolate the firing azimuth differently from the manual (vls128.h); with their rule
-  // (interpolation=driver) ≥ 99 % of Nebula's points have one of ours within 1 cm. With ours, the residual
-  // is that interpolation and is reported, not asserted.
+  // (interpolation=driver, the default) ≥ 99 % of Nebula's points have one of ours within 1 cm. With the
+  // firing-time rule the residual is that interpolation and is reported, not asserted.
   void nebulaOracle() {
     const std::string pcd = test::testData("rosbag2/vls128_nebula_1585897255376374245.pcd");
     QVERIFY2(!pcd.empty(), "Nebula's PCD is missing");
@@ -133,17 +133,17 @@ class TestBagVls128 : public QObject {
     SourceOptions options;
     options.returnMode = "dual";
     options.maxRange = 300.0;
-    for (const char* rule : {"driver", "sequence"}) {
-      auto source = openSource("bag:" + bagDir() + "?interpolation=" + rule, options);
+    for (const std::string rule : {"", "driver", "sequence"}) {  // "": the default
+      auto source = openSource("bag:" + bagDir() + (rule.empty() ? "" : "?interpolation=" + rule), options);
       // The frame that covers Nebula's: the one starting nearest to message 1's time.
       const Frame ours = source->readFrame(1);
       const std::vector<double> d = nearestDistances(nebula, ours, 0.05);
       const double within3mm = fractionWithin(d, 0.003), within1cm = fractionWithin(d, 0.01);
       const double p99 = d[size_t(0.99 * double(d.size()))];
       qInfo("interpolation=%s: %zu points (Nebula %zu); within 3 mm %.4f, within 1 cm %.4f, p99 %.4f m%s",
-            rule, ours.size(), nebula.size(), within3mm, within1cm, p99,
+            rule.empty() ? "(default)" : rule.c_str(), ours.size(), nebula.size(), within3mm, within1cm, p99,
             p99 >= 0.05 ? " (capped at 5 cm)" : "");
-      if (std::string(rule) == "driver") {
+      if (rule != "sequence") {
         QVERIFY2(within1cm >= 0.99, qPrintable(QString::number(within1cm)));
         QVERIFY(within3mm >= 0.99);
       }

@@ -20,7 +20,7 @@ struct BagSourceSpec {
   std::string model;        // Velodyne model name; "vls128" selects the VLS-128 decoder
   std::string returnMode;   // overrides SourceOptions::returnMode when set
   std::string calibration;  // VLS-128 calibration YAML; empty = built-in table
-  velodyne::Vls128Interpolation interpolation = velodyne::Vls128Interpolation::Sequence;
+  velodyne::Vls128Interpolation interpolation = velodyne::Vls128Interpolation::Driver;
 };
 // Parses "bag:PATH?k=v&…" (or a bare path); throws UsageError for an unknown key.
 BagSourceSpec parseBagSpec(const std::string& spec);
@@ -71,7 +71,7 @@ class BagSource : public FrameSource {
   SourceOptions options_;
   velodyne::DecoderOptions decoder_;
   bool vls128_ = false;
-  velodyne::Vls128Interpolation interpolation_ = velodyne::Vls128Interpolation::Sequence;
+  velodyne::Vls128Interpolation interpolation_ = velodyne::Vls128Interpolation::Driver;
   velodyne::Vls128Calibration calibration_{};
   std::optional<velodyne::Model> model_;
   std::vector<int64_t> messageFirstPacket_;  // global sequence of each message's first packet

@@ -115,7 +115,7 @@ struct Vls128Assembler::Impl {
   DecoderOptions options;
   std::string name;
   Tables tables;
-  Vls128Interpolation interpolation = Vls128Interpolation::Sequence;
+  Vls128Interpolation interpolation = Vls128Interpolation::Driver;
   const float* cosTable = detail::cosTable();
   const float* sinTable = detail::sinTable();
 

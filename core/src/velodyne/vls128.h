@@ -12,14 +12,15 @@
 //    return of bank b of one sequence; blocks 8-11 are not decoded.
 //  * Laser table (calibration): azimuth correction subtracted from the firing azimuth, elevation; both in
 //    radians as in Velodyne's calibration YAML. The default is Nebula's VLS128.yaml (vls128_calibration.cpp).
-//  * Firing azimuth (Vls128Interpolation::Sequence, the default): sequence azimuth + step to the next
+//  * Firing azimuth (Vls128Interpolation::Sequence, by firing time): sequence azimuth + step to the next
 //    sequence × (firing time ÷ 53.3 µs); the last sequence of a packet (the only one in dual mode) reuses
 //    the previous step. Steps above twice the step at 20 Hz are replaced by the nearest plausible one.
-//  * Vls128Interpolation::Driver reproduces Velodyne's ROS driver and Nebula instead: they take the step
+//  * Vls128Interpolation::Driver (the default, so our clouds agree with those the ROS tools wrote from the
+//    same bags) reproduces Velodyne's ROS driver and Nebula instead: they take the step
 //    to the next *block*, which is 0 between the four banks of one sequence, so only bank 4 of the first
 //    two sequences of a packet is interpolated (with the step to the next sequence), and they round the
 //    corrected azimuth to 0.01°. Their clouds differ from the default by up to 0.12° in azimuth (over
-//    1 cm beyond ~5 m); use it to compare with clouds those decoders wrote.
+//    1 cm beyond ~5 m).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -59,7 +60,7 @@ enum class Vls128Interpolation : uint8_t { Sequence, Driver };
 class Vls128Assembler {
  public:
   Vls128Assembler(DecoderOptions options, const Vls128Calibration& calibration, std::string streamName = {},
-                  Vls128Interpolation interpolation = Vls128Interpolation::Sequence);
+                  Vls128Interpolation interpolation = Vls128Interpolation::Driver);
   ~Vls128Assembler();
   Vls128Assembler(Vls128Assembler&&) noexcept;
   Vls128Assembler& operator=(Vls128Assembler&&) noexcept;
