@@ -8,6 +8,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMetaMethod>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
@@ -18,45 +19,15 @@
 
 #include "lidarbench/error.h"
 #include "lidarbench/plugin/preset.h"
+#include "parameter_row.h"
 
 namespace lb {
 
 namespace {
-constexpr int kSliderSteps = 1000;
-
 QString q(const std::string& s) {
   return QString::fromStdString(s);
 }
-QString trParam(const std::string& s) {
-  return QCoreApplication::translate("lb::Parameter", s.c_str());
-}
-
-int decimalsFor(const ParameterSpec& s) {
-  if (s.step > 0) return std::clamp(static_cast<int>(std::ceil(-std::log10(s.step) + 1e-9)), 0, 6);
-  return 3;
-}
 }  // namespace
-
-struct AlgorithmPanel::Editor {
-  ParameterSpec spec;
-  QSlider* slider = nullptr;
-  QDoubleSpinBox* dbl = nullptr;
-  QSpinBox* integer = nullptr;
-  QCheckBox* check = nullptr;
-  QComboBox* choice = nullptr;
-  // Integer sliders map 1:1 when the range is small; otherwise (and for doubles) over kSliderSteps.
-  bool linearInt() const {
-    return spec.type == ParameterSpec::Type::Int && spec.max - spec.min <= kSliderSteps;
-  }
-  int toSlider(double v) const {
-    if (linearInt()) return static_cast<int>(v);
-    return static_cast<int>(std::lround((v - spec.min) / (spec.max - spec.min) * kSliderSteps));
-  }
-  double fromSlider(int pos) const {
-    if (linearInt()) return pos;
-    return spec.min + (spec.max - spec.min) * pos / kSliderSteps;
-  }
-};
 
 AlgorithmPanel::AlgorithmPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
@@ -72,14 +43,31 @@ AlgorithmPanel::AlgorithmPanel(QWidget* parent) : QWidget(parent) {
   description_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(description_);
 
-  auto* scroll = new QScrollArea;
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
+  defaultsBar_ = new QWidget;
+  defaultsBar_->setObjectName(QStringLiteral("defaultsBar"));
+  auto* bar = new QHBoxLayout(defaultsBar_);
+  bar->setContentsMargins(0, 0, 0, 0);
+  defaultsText_ = new QLabel;
+  defaultsText_->setObjectName(QStringLiteral("defaultsText"));
+  defaultsText_->setWordWrap(true);
+  defaultsText_->setStyleSheet(QStringLiteral("color: #d08000"));
+  auto* resetDefaults = new QPushButton(tr("Reset to Defaults"));
+  resetDefaults->setObjectName(QStringLiteral("resetDefaults"));
+  bar->addWidget(defaultsText_, 1);
+  bar->addWidget(resetDefaults);
+  defaultsBar_->hide();
+  layout->addWidget(defaultsBar_);
+
+  scroll_ = new QScrollArea;
+  scroll_->setWidgetResizable(true);
+  scroll_->setFrameShape(QFrame::NoFrame);
+  // The rows wrap their labels and shrink their sliders: the panel never scrolls sideways.
+  scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   editorsHost_ = new QWidget;
   editorsLayout_ = new QVBoxLayout(editorsHost_);
-  editorsLayout_->setContentsMargins(0, 0, 0, 0);
-  scroll->setWidget(editorsHost_);
-  layout->addWidget(scroll, 1);
+  editorsLayout_->setContentsMargins(0, 0, 4, 0);
+  scroll_->setWidget(editorsHost_);
+  layout->addWidget(scroll_, 1);
 
   errorLabel_ = new QLabel;
   errorLabel_->setObjectName(QStringLiteral("errorLabel"));
@@ -102,6 +90,10 @@ AlgorithmPanel::AlgorithmPanel(QWidget* parent) : QWidget(parent) {
     Q_EMIT resetRequested();
   });
   connect(rerun, &QPushButton::clicked, this, &AlgorithmPanel::rerunRequested);
+  connect(resetDefaults, &QPushButton::clicked, this, [this] {
+    resetToDefaults();
+    Q_EMIT resetRequested();
+  });
 
   debounce_ = new QTimer(this);
   debounce_->setSingleShot(true);
@@ -148,173 +140,80 @@ const PluginInfo* AlgorithmPanel::plugin() const {
 
 void AlgorithmPanel::rebuild(const ParameterValues& initial) {
   debounce_->stop();
-  editors_.clear();
-  owned_.clear();
+  rows_.clear();
   while (QLayoutItem* item = editorsLayout_->takeAt(0)) {
     delete item->widget();
     delete item;
   }
   const PluginInfo* info = plugin();
-  if (!info) return;
+  if (!info) {
+    updateDefaultsMarker();
+    return;
+  }
   ParameterValues values = info->schema.defaults();
   for (const auto& [k, v] : initial.all())
     if (info->schema.find(k)) values.set(k, v);
 
-  std::map<std::string, QFormLayout*> groups;
-  std::vector<std::string> order;
+  std::map<std::string, QVBoxLayout*> groups;
+  const bool tuneAvailable = isSignalConnected(QMetaMethod::fromSignal(&AlgorithmPanel::tuneRequested));
   for (const ParameterSpec& spec : info->schema.specs()) {
     const std::string group = spec.group.empty() ? std::string("Parameters") : spec.group;
     if (!groups.count(group)) {
       auto* box = new QGroupBox(QCoreApplication::translate("lb::Parameter", group.c_str()));
-      groups[group] = new QFormLayout(box);
+      groups[group] = new QVBoxLayout(box);
+      groups[group]->setSpacing(4);
       editorsLayout_->addWidget(box);
     }
-    auto editor = std::make_unique<Editor>();
-    Editor* e = editor.get();
-    e->spec = spec;
-    QString tip = QStringLiteral("<b>%1</b> (<code>%2</code>)<br>%3")
-                      .arg(trParam(spec.label), q(spec.key), trParam(spec.description));
-    QWidget* field = nullptr;
-    const QString unit = spec.unit.empty() ? QString() : QStringLiteral(" ") + q(spec.unit);
-    switch (spec.type) {
-      case ParameterSpec::Type::Double:
-      case ParameterSpec::Type::Int: {
-        tip += QStringLiteral("<br>") + tr("Range %1 to %2%3").arg(spec.min).arg(spec.max).arg(unit);
-        auto* row = new QWidget;
-        auto* h = new QHBoxLayout(row);
-        h->setContentsMargins(0, 0, 0, 0);
-        e->slider = new QSlider(Qt::Horizontal);
-        e->slider->setObjectName(q("slider_" + spec.key));
-        e->slider->setRange(e->linearInt() ? static_cast<int>(spec.min) : 0,
-                            e->linearInt() ? static_cast<int>(spec.max) : kSliderSteps);
-        h->addWidget(e->slider, 1);
-        if (spec.type == ParameterSpec::Type::Double) {
-          e->dbl = new QDoubleSpinBox;
-          e->dbl->setObjectName(q("spin_" + spec.key));
-          e->dbl->setDecimals(decimalsFor(spec));
-          e->dbl->setRange(spec.min, spec.max);
-          e->dbl->setSingleStep(spec.step > 0 ? spec.step : (spec.max - spec.min) / 100);
-          e->dbl->setSuffix(unit);
-          e->dbl->setKeyboardTracking(false);
-          h->addWidget(e->dbl);
-          connect(e->dbl, &QDoubleSpinBox::valueChanged, this, [this, e](double v) {
-            if (updating_) return;
-            updating_ = true;
-            e->slider->setValue(e->toSlider(v));
-            updating_ = false;
-            schedule();
-          });
-          connect(e->slider, &QSlider::valueChanged, this, [this, e](int pos) {
-            if (updating_) return;
-            updating_ = true;
-            e->dbl->setValue(e->fromSlider(pos));
-            updating_ = false;
-            schedule();
-          });
-        } else {
-          e->integer = new QSpinBox;
-          e->integer->setObjectName(q("spin_" + spec.key));
-          e->integer->setRange(static_cast<int>(std::max(spec.min, -2147483647.0)),
-                               static_cast<int>(std::min(spec.max, 2147483647.0)));
-          e->integer->setSingleStep(spec.step >= 1 ? static_cast<int>(spec.step) : 1);
-          e->integer->setSuffix(unit);
-          e->integer->setKeyboardTracking(false);
-          h->addWidget(e->integer);
-          connect(e->integer, &QSpinBox::valueChanged, this, [this, e](int v) {
-            if (updating_) return;
-            updating_ = true;
-            e->slider->setValue(e->toSlider(v));
-            updating_ = false;
-            schedule();
-          });
-          connect(e->slider, &QSlider::valueChanged, this, [this, e](int pos) {
-            if (updating_) return;
-            updating_ = true;
-            e->integer->setValue(static_cast<int>(std::lround(e->fromSlider(pos))));
-            updating_ = false;
-            schedule();
-          });
-        }
-        field = row;
-        break;
-      }
-      case ParameterSpec::Type::Bool:
-        e->check = new QCheckBox;
-        e->check->setObjectName(q("check_" + spec.key));
-        connect(e->check, &QCheckBox::toggled, this, [this] {
-          if (!updating_) schedule();
-        });
-        field = e->check;
-        break;
-      case ParameterSpec::Type::Choice:
-        e->choice = new QComboBox;
-        e->choice->setObjectName(q("choice_" + spec.key));
-        for (const std::string& c : spec.choices) e->choice->addItem(q(c), q(c));
-        connect(e->choice, &QComboBox::currentIndexChanged, this, [this] {
-          if (!updating_) schedule();
-        });
-        field = e->choice;
-        break;
-    }
-    field->setToolTip(tip);
-    auto* label = new QLabel(trParam(spec.label) +
-                             (spec.unit.empty() ? QString() : QStringLiteral(" [%1]").arg(q(spec.unit))));
-    label->setToolTip(tip);
-    label->setBuddy(field);
-    groups[spec.group.empty() ? std::string("Parameters") : spec.group]->addRow(label, field);
-    editors_[spec.key] = e;
-    owned_.push_back(std::move(editor));
-    setEditorValue(spec, values.get(spec.key));
+    auto* row = new ParameterRow(spec);
+    row->setTuneAvailable(tuneAvailable);
+    groups[group]->addWidget(row);
+    rows_[spec.key] = row;
+    const QString key = q(spec.key);
+    connect(row, &ParameterRow::edited, this, [this] {
+      if (!updating_) schedule();
+    });
+    connect(row, &ParameterRow::refused, this, &AlgorithmPanel::showError);
+    connect(row, &ParameterRow::resetRequested, this, [this, row] {
+      row->setValue(row->spec().defaultValue);
+      schedule();
+    });
+    connect(row, &ParameterRow::tuneRequested, this, [this, key] { Q_EMIT tuneRequested(key); });
+    row->setValue(values.get(spec.key));
   }
   editorsLayout_->addStretch(1);
   showError({});
+  updateDefaultsMarker();
 }
 
 void AlgorithmPanel::setEditorValue(const ParameterSpec& spec, const ParameterValue& v) {
-  Editor* e = editors_.at(spec.key);
   updating_ = true;
-  switch (spec.type) {
-    case ParameterSpec::Type::Double: {
-      const double d = std::holds_alternative<double>(v) ? std::get<double>(v) : double(std::get<int64_t>(v));
-      e->dbl->setValue(d);
-      e->slider->setValue(e->toSlider(d));
-      break;
-    }
-    case ParameterSpec::Type::Int: {
-      const int64_t i = std::get<int64_t>(v);
-      e->integer->setValue(static_cast<int>(i));
-      e->slider->setValue(e->toSlider(double(i)));
-      break;
-    }
-    case ParameterSpec::Type::Bool:
-      e->check->setChecked(std::get<bool>(v));
-      break;
-    case ParameterSpec::Type::Choice:
-      e->choice->setCurrentIndex(e->choice->findData(q(std::get<std::string>(v))));
-      break;
-  }
+  rows_.at(spec.key)->setValue(v);
   updating_ = false;
+  updateDefaultsMarker();
 }
 
 ParameterValues AlgorithmPanel::values() const {
   ParameterValues out;
-  for (const auto& [key, e] : editors_) {
-    switch (e->spec.type) {
-      case ParameterSpec::Type::Double:
-        out.set(key, e->dbl->value());
-        break;
-      case ParameterSpec::Type::Int:
-        out.set(key, int64_t(e->integer->value()));
-        break;
-      case ParameterSpec::Type::Bool:
-        out.set(key, e->check->isChecked());
-        break;
-      case ParameterSpec::Type::Choice:
-        out.set(key, e->choice->currentData().toString().toStdString());
-        break;
-    }
-  }
+  for (const auto& [key, row] : rows_) out.set(key, row->value());
   return out;
+}
+
+QStringList AlgorithmPanel::changedKeys() const {
+  QStringList keys;
+  for (const auto& [key, row] : rows_)
+    if (row->differsFromDefault()) keys << q(key);
+  return keys;
+}
+
+void AlgorithmPanel::updateDefaultsMarker() {
+  int changed = 0;
+  for (const auto& [key, row] : rows_) {
+    const bool differs = !(row->value() == row->spec().defaultValue);
+    row->setDiffersFromDefault(differs);
+    changed += differs ? 1 : 0;
+  }
+  defaultsText_->setText(tr("%n parameter(s) differ from the plugin defaults (marked ●)", nullptr, changed));
+  defaultsBar_->setVisible(changed > 0);
 }
 
 void AlgorithmPanel::setValues(const ParameterValues& values) {
@@ -372,18 +271,18 @@ void AlgorithmPanel::setDebounceMs(int ms) {
 }
 
 QSlider* AlgorithmPanel::sliderFor(const QString& key) const {
-  auto it = editors_.find(key.toStdString());
-  return it == editors_.end() ? nullptr : it->second->slider;
+  ParameterRow* row = rowFor(key);
+  return row ? row->slider() : nullptr;
 }
 
 QWidget* AlgorithmPanel::editorFor(const QString& key) const {
-  auto it = editors_.find(key.toStdString());
-  if (it == editors_.end()) return nullptr;
-  const Editor* e = it->second;
-  if (e->dbl) return e->dbl;
-  if (e->integer) return e->integer;
-  if (e->check) return e->check;
-  return e->choice;
+  ParameterRow* row = rowFor(key);
+  return row ? row->editor() : nullptr;
+}
+
+ParameterRow* AlgorithmPanel::rowFor(const QString& key) const {
+  auto it = rows_.find(key.toStdString());
+  return it == rows_.end() ? nullptr : it->second;
 }
 
 void AlgorithmPanel::showError(const QString& message) {
@@ -394,6 +293,7 @@ void AlgorithmPanel::showError(const QString& message) {
 
 void AlgorithmPanel::schedule() {
   showError({});
+  updateDefaultsMarker();
   debounce_->start();
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Algorithm panel: choose a plugin; its parameters appear as sliders + spin boxes (numbers), check boxes
-// (bool) and combo boxes (choice) generated from the schema, grouped, with units and tooltips. Edits are
-// debounced and announced with parametersChanged(); reset to defaults; save/load presets (YAML).
+// Algorithm panel: choose a plugin; its parameters appear as rows generated from the schema (parameter_row.h:
+// label over spin box + slider for numbers, check boxes, combo boxes), grouped, with units, tooltips and a
+// per-parameter actions button (reset, Tune…). A bar says when values differ from the plugin defaults,
+// with a one-click reset. Edits are debounced and announced with parametersChanged(); presets (YAML).
 #include <QString>
 #include <QWidget>
 #include <map>
@@ -11,11 +12,14 @@
 
 class QComboBox;
 class QLabel;
+class QScrollArea;
 class QSlider;
 class QTimer;
 class QVBoxLayout;
 
 namespace lb {
+
+class ParameterRow;
 
 class AlgorithmPanel : public QWidget {
   Q_OBJECT
@@ -44,31 +48,40 @@ class AlgorithmPanel : public QWidget {
   void setDebounceMs(int ms);
   QSlider* sliderFor(const QString& key) const;  // null for non-numeric parameters
   QWidget* editorFor(const QString& key) const;  // spin box, check box or combo box
+  ParameterRow* rowFor(const QString& key) const;
   QString lastError() const { return error_; }
+  // Parameters whose value differs from the plugin's default (the marker bar counts them).
+  QStringList changedKeys() const;
+  QWidget* defaultsBar() const { return defaultsBar_; }
+  QScrollArea* scrollArea() const { return scroll_; }
 
  Q_SIGNALS:
   void pluginSelected(const QString& id);                     // the user chose another plugin
   void parametersChanged(const lb::ParameterValues& values);  // debounced
   void resetRequested();
   void rerunRequested();
+  // "Tune…" on a parameter row (the row shows the action only while something is connected here).
+  void tuneRequested(const QString& key);
 
  private:
-  struct Editor;
   void rebuild(const ParameterValues& values);
   void showError(const QString& message);
   void schedule();
   void setEditorValue(const ParameterSpec& spec, const ParameterValue& v);
+  void updateDefaultsMarker();
 
   std::vector<PluginInfo> plugins_;
   int current_ = -1;
   QComboBox* pluginBox_ = nullptr;
   QLabel* description_ = nullptr;
   QLabel* errorLabel_ = nullptr;
+  QWidget* defaultsBar_ = nullptr;
+  QLabel* defaultsText_ = nullptr;
+  QScrollArea* scroll_ = nullptr;
   QWidget* editorsHost_ = nullptr;
   QVBoxLayout* editorsLayout_ = nullptr;
   QTimer* debounce_ = nullptr;
-  std::map<std::string, Editor*> editors_;
-  std::vector<std::unique_ptr<Editor>> owned_;
+  std::map<std::string, ParameterRow*> rows_;
   QString error_;
   bool updating_ = false;
 };

@@ -7,7 +7,10 @@
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
+#include <QContextMenuEvent>
 #include <QCoreApplication>
+#include <QDialog>
+#include <QMenu>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
 #include <QTabWidget>
@@ -17,18 +20,11 @@
 #include <map>
 #include <optional>
 
-#include "lidarbench/eval/channel_region.h"
 #include "lidarbench/eval/evaluator.h"
 #include "point_cloud_view.h"
+#include "render/eval_plots.h"
 
 namespace lb {
-
-namespace {
-// Without an active-channel ROI but with a known sensor the map shows the idler paper's 6+ region.
-constexpr int kPlotChannels = 6;
-constexpr double kRegionSearch = 100;  // metres around the sensor searched for the region's reach
-constexpr int kRegionCells = 160;      // outline cells across the view
-}  // namespace
 
 struct ChartView::Vtk {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
@@ -37,7 +33,7 @@ struct ChartView::Vtk {
 ChartView::ChartView(render::Chart::Kind kind, QWidget* parent)
     : QOpenGLWidget(parent), chart_(std::make_unique<render::Chart>(kind)), vtk_(std::make_unique<Vtk>()) {
   setFormat(PointCloudView::requiredFormat());
-  setMinimumSize(240, 180);
+  setMinimumSize(320, 240);
   vtk_->window->SetOwnContext(false);
   vtk_->window->SetFrameBlitModeToBlitToCurrent();
   vtk_->window->SetMultiSamples(0);
@@ -82,10 +78,23 @@ void ChartView::paintGL() {
   // A hidden tab (or grabFramebuffer on a hidden dock) paints without a resizeGL: follow the widget.
   const double dpr = devicePixelRatioF();
   vtk_->window->SetSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  chart_->setViewport(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
   vtk_->window->SetReadyForRendering(true);
   vtk_->window->Render();
+  if (chart_->equalizeAspect()) vtk_->window->Render();  // the object map keeps metres square
   vtk_->window->SetReadyForRendering(false);
   context()->functions()->glFinish();
+}
+
+void ChartView::mouseDoubleClickEvent(QMouseEvent* e) {
+  e->accept();
+  Q_EMIT openLargeRequested();
+}
+
+void ChartView::contextMenuEvent(QContextMenuEvent* e) {
+  QMenu menu(this);
+  menu.addAction(tr("Open in Window"), this, &ChartView::openLargeRequested);
+  menu.exec(e->globalPos());
 }
 
 PlotsPanel::PlotsPanel(QWidget* parent)
@@ -100,117 +109,55 @@ PlotsPanel::PlotsPanel(QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(tabs_);
+  for (ChartView* v : {stageTimes_, frameCounts_, objectMap_}) {
+    const render::Chart::Kind kind = v->chart().kind();
+    connect(v, &ChartView::openLargeRequested, this, [this, kind] { openLarge(kind); });
+  }
   showEvaluation(nullptr, nullptr);
 }
 
-void PlotsPanel::showEvaluation(const Evaluator* session, const PluginInfo* plugin) {
-  // Stage times: one box per stage over the frames evaluated (the latest run of each frame).
-  std::vector<std::string> order;
-  std::map<std::string, render::BoxSeries> stages;
-  std::vector<render::FrameCounts> counts;
-  bool objects = false;
-  std::optional<uint16_t> mainClass;
-  if (session) {
-    objects = session->detectsObjects();
-    mainClass = session->mainClass(ClassTable::builtin());
-    for (const auto& [index, f] : session->frames()) {
-      for (const StageTiming& t : f.timing) {
-        auto [it, added] = stages.try_emplace(t.id);
-        if (added) {
-          order.push_back(t.id);
-          std::string label = t.id;
-          if (plugin)
-            for (const StageInfo& s : plugin->stages)
-              if (s.id == t.id)
-                label = QCoreApplication::translate("lb::Stage", s.label.c_str()).toStdString();
-          it->second.label = label;
-        }
-        it->second.values.push_back(static_cast<double>(t.ns) / 1e6);
-      }
-      render::FrameCounts c;
-      c.frame = static_cast<double>(index);
-      if (objects) {
-        const ObjectCounts o = f.objects.total();
-        c.tp = static_cast<double>(o.tp), c.fn = static_cast<double>(o.fn), c.fp = static_cast<double>(o.fp);
-      } else if (mainClass) {
-        const ClassCounts p = f.points.of(*mainClass);
-        c.tp = static_cast<double>(p.tp), c.fn = static_cast<double>(p.fn), c.fp = static_cast<double>(p.fp);
-      }
-      counts.push_back(c);
-    }
-  }
-  std::vector<render::BoxSeries> series;
-  for (const std::string& id : order) series.push_back(stages[id]);
-  stageTimes_->chart().setStageTimes(
-      series, tr("Stage times over %n frame(s)", nullptr, static_cast<int>(counts.size())).toStdString(),
-      tr("ms").toStdString());
-  const QString level =
-      objects     ? tr("objects")
-      : mainClass ? tr("points of %1").arg(QString::fromStdString(ClassTable::builtin().nameOf(*mainClass)))
-                  : tr("nothing scored");
-  frameCounts_->chart().setFrameCounts(
-      counts, tr("TP / FN / FP per frame (%1)").arg(level).toStdString(),
-      {tr("TP").toStdString(), tr("FN (missed)").toStdString(), tr("FP (wrong)").toStdString()},
-      tr("frame").toStdString());
-  showObjectMap(session);
-  stageTimes_->update();
-  frameCounts_->update();
-  objectMap_->update();
+ChartView* PlotsPanel::openLarge(render::Chart::Kind kind) {
+  auto* dialog = new QDialog(window());
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setObjectName(QStringLiteral("plotWindow"));
+  const int index = kind == render::Chart::Kind::StageTimes    ? 0
+                    : kind == render::Chart::Kind::FrameCounts ? 1
+                                                               : 2;
+  dialog->setWindowTitle(tabs_->tabText(index));
+  auto* view = new ChartView(kind);
+  auto* layout = new QVBoxLayout(dialog);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(view);
+  dialog->resize(960, 680);
+  large_.push_back(view);
+  showEvaluation(session_, plugin_);
+  dialog->show();
+  return view;
 }
 
-void PlotsPanel::showObjectMap(const Evaluator* session) {
-  render::ObjectMapData map;
-  std::optional<int> minChannels;
-  bool sensorKnown = false, applied = false;  // applied: a channels>=N spec limits the scores
-  if (session) {
-    for (const auto& [index, f] : session->frames()) {
-      // TP and FN where the label is, FP where the detection is (indices from matchObjects).
-      const auto place = [](const std::vector<Vec3d>& centroids, size_t i,
-                            std::vector<render::ObjectMapData::XY>& to) {
-        if (i < centroids.size()) to.push_back({centroids[i][0], centroids[i][1]});
-      };
-      for (const ObjectMatch::Pair& p : f.match.matched) place(f.truthCentroids, p.truth, map.tp);
-      for (size_t i : f.match.missed) place(f.truthCentroids, i, map.fn);
-      for (size_t i : f.match.wrong) place(f.detectionCentroids, i, map.fp);
+void PlotsPanel::showEvaluation(const Evaluator* session, const PluginInfo* plugin) {
+  session_ = session;
+  plugin_ = plugin;
+  std::erase_if(large_, [](const QPointer<ChartView>& v) { return v.isNull(); });
+  std::vector<ChartView*> views{stageTimes_, frameCounts_, objectMap_};
+  for (const auto& v : large_) views.push_back(v);
+  for (ChartView* v : views) {
+    render::EvalCharts charts;  // only this view's chart
+    switch (v->chart().kind()) {
+      case render::Chart::Kind::StageTimes:
+        charts.stageTimes = &v->chart();
+        break;
+      case render::Chart::Kind::FrameCounts:
+        charts.frameCounts = &v->chart();
+        break;
+      case render::Chart::Kind::ObjectMap:
+        charts.objectMap = &v->chart();
+        break;
     }
-    const RegionOfInterest& roi = session->options().roi;
-    sensorKnown = roi.sensor().has_value();
-    for (const RoiSpec& s : roi.specs())
-      if (s.kind == RoiSpec::Kind::Channels) minChannels = std::max(minChannels.value_or(0), s.minChannels);
-    applied = minChannels.has_value();
-    if (!minChannels && sensorKnown && !roi.sensor()->elevationsDeg.empty()) minChannels = kPlotChannels;
+    render::fillEvalCharts(session, plugin, charts);
+    v->setDescription(QString::fromStdString(v->chart().description()));
+    v->update();
   }
-  double reach = 5;  // metres: the smallest view
-  for (const auto* points : {&map.tp, &map.fn, &map.fp})
-    for (const auto& p : *points) reach = std::max({reach, std::abs(p[0]) * 1.1, std::abs(p[1]) * 1.1});
-  QString region;
-  if (minChannels) {
-    const RegionOfInterest& roi = session->options().roi;
-    // A coarse pass finds how far the region goes, then the outline is sampled over the view.
-    const ChannelGrid coarse =
-        sampleChannelGrid(roi, -kRegionSearch, kRegionSearch, -kRegionSearch, kRegionSearch, 1.0);
-    for (int iy = 0; iy < coarse.ny; ++iy)
-      for (int ix = 0; ix < coarse.nx; ++ix)
-        if (coarse.at(ix, iy) >= *minChannels)
-          reach = std::max({reach, std::abs(coarse.centreX(ix)) * 1.1 + coarse.cellSize,
-                            std::abs(coarse.centreY(iy)) * 1.1 + coarse.cellSize});
-    const ChannelGrid grid = sampleChannelGrid(roi, -reach, reach, -reach, reach, 2 * reach / kRegionCells);
-    map.region = channelRegionOutline(grid, *minChannels);
-    region = applied ? tr("region of %1+ channels").arg(*minChannels)
-                     : tr("region of %1+ channels (not applied)").arg(*minChannels);
-  }
-  map.extent = reach;
-  render::ObjectMapTexts texts;
-  texts.title = tr("Objects over %n frame(s)", nullptr, session ? static_cast<int>(session->frameCount()) : 0)
-                    .toStdString();
-  texts.xTitle =
-      (sensorKnown ? tr("x in the sensor frame (m)") : tr("x in frame coordinates (m)")).toStdString();
-  texts.yTitle =
-      (sensorKnown ? tr("y in the sensor frame (m)") : tr("y in frame coordinates (m)")).toStdString();
-  texts.series = {tr("TP").toStdString(), tr("FN (missed)").toStdString(), tr("FP (wrong)").toStdString()};
-  texts.sensor = tr("sensor").toStdString();
-  texts.region = region.toStdString();
-  objectMap_->chart().setObjectMap(map, texts);
 }
 
 }  // namespace lb

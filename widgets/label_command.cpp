@@ -2,8 +2,9 @@
 
 namespace lb {
 
-LabelCommand::LabelCommand(LabelDocument& document, std::unique_ptr<LabelEdit> edit, ChangeHandler changed)
-    : doc_(document), edit_(std::move(edit)), changed_(std::move(changed)) {
+LabelCommand::LabelCommand(LabelDocument& document, std::unique_ptr<LabelEdit> edit, ChangeHandler changed,
+                           Describer describe)
+    : doc_(document), edit_(std::move(edit)), changed_(std::move(changed)), describe_(std::move(describe)) {
   setText(QString::fromStdString(edit_->description()));
 }
 
@@ -11,6 +12,7 @@ void LabelCommand::redo() {
   doc_.apply(*edit_);
   // QUndoStack::push drops a command that is obsolete after its first redo (nothing changed).
   setObsolete(edit_->isNoOp());
+  if (describe_) setText(describe_(*edit_));
   if (changed_ && !edit_->isNoOp()) changed_(*edit_, false);
 }
 
@@ -24,6 +26,7 @@ bool LabelCommand::mergeWith(const QUndoCommand* other) {
   auto* next = const_cast<LabelCommand*>(static_cast<const LabelCommand*>(other));
   if (&next->doc_ != &doc_ || !edit_->mergeWith(*next->edit_)) return false;
   setObsolete(edit_->isNoOp());
+  if (describe_) setText(describe_(*edit_));
   return true;
 }
 

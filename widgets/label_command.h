@@ -13,7 +13,10 @@ class LabelCommand : public QUndoCommand {
  public:
   // `changed` is called after every apply and revert with the edit that ran.
   using ChangeHandler = std::function<void(const LabelEdit& edit, bool undo)>;
-  LabelCommand(LabelDocument& document, std::unique_ptr<LabelEdit> edit, ChangeHandler changed);
+  // The undo text of an edit once it has run (class names and point counts); null = the core text.
+  using Describer = std::function<QString(const LabelEdit& edit)>;
+  LabelCommand(LabelDocument& document, std::unique_ptr<LabelEdit> edit, ChangeHandler changed,
+               Describer describe = {});
 
   void redo() override;
   void undo() override;
@@ -26,6 +29,7 @@ class LabelCommand : public QUndoCommand {
   LabelDocument& doc_;
   std::unique_ptr<LabelEdit> edit_;
   ChangeHandler changed_;
+  Describer describe_;
 };
 
 }  // namespace lb

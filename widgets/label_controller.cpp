@@ -30,13 +30,12 @@
 #include "chart_view.h"
 #include "class_palette.h"
 #include "label_store.h"
-#include "lidarbench/atomic_file.h"
 #include "lidarbench/error.h"
-#include "lidarbench/eval/eval_report.h"
 #include "lidarbench/eval/sensor_models.h"
 #include "main_window.h"
 #include "object_panel.h"
 #include "pipeline_controller.h"
+#include "playback_controller.h"
 #include "point_cloud_view.h"
 #include "stats_panel.h"
 
@@ -68,6 +67,18 @@ LabelController::LabelController(MainWindow* window)
     message(tr("Frame %1: recovered unsaved labels (not saved yet)").arg(frame));
   });
   connect(tools_, &LabelTools::message, this, [this](const QString& m) { message(m); });
+  connect(tools_, &LabelTools::gestureFinished, this, &LabelController::onGestureFinished);
+  // The frame on screen is the frame edited: a label tool pauses playback, playing leaves the tool.
+  connect(tools_, &LabelTools::toolChanged, this, [this](LabelTool t) {
+    if (t != LabelTool::Navigate && window_->playback()->playing()) {
+      window_->playback()->pause();
+      message(tr("Playback paused while labeling"));
+    }
+  });
+  window_->playback()->setBeforePlay([this] {
+    if (tools_->tool() != LabelTool::Navigate) tools_->setTool(LabelTool::Navigate);
+  });
+  connect(store_->undoGroup(), &QUndoGroup::cleanChanged, this, &LabelController::updateModified);
   connect(tools_, &LabelTools::brushRadiusChanged, this,
           [](double r) { QSettings().setValue(QStringLiteral("labels/brushRadius"), r); });
   recoveryPrompt_ = [this](const std::vector<RecoveryEntry>& entries) {
@@ -301,6 +312,11 @@ void LabelController::buildDocks() {
   });
   connect(palette_, &ClassPalette::addClassRequested, this, &LabelController::askAddClass);
   connect(objects_, &ObjectPanel::deleteRequested, this, &LabelController::deleteObject);
+  connect(objects_, &ObjectPanel::selectionChanged, this, [this](qint64 id) {
+    window_->view()->scene().setHighlightedObject(
+        id < 0 ? std::nullopt : std::optional<uint32_t>(static_cast<uint32_t>(id)));
+    window_->view()->refresh();
+  });
   connect(objects_, &ObjectPanel::moveRequested, this, [this](uint32_t id, const Vec3d& delta) {
     const LabelDocument* doc = store_->document();
     if (!doc) return;
@@ -318,6 +334,10 @@ void LabelController::buildDocks() {
               message(q(e.what()));
             }
           });
+  connect(stats_, &StatsPanel::scoreAllClassesChanged, this, [this] {
+    evaluator_.reset();  // a new scope: the session is scored again from the frame on screen
+    evaluateNow();
+  });
   connect(stats_, &StatsPanel::resetRequested, this, [this] {
     if (evaluator_) evaluator_->reset();
     evaluateNow();
@@ -441,11 +461,43 @@ std::shared_ptr<const FrameLabels> LabelController::attach(const std::shared_ptr
 void LabelController::onLabelsChanged(bool pointsOnly) {
   PointCloudView* view = window_->view();
   // The frame being attached is not on screen yet: the coming setData draws it.
+  updateModified();
   if (view->scene().data().frame.get() != store_->frame()) return;
-  view->scene().labelsChanged(pointsOnly ? store_->lastChangedPoints() : std::span<const uint32_t>{});
+  // Mid-stroke only the changed points are recoloured; any other change (undo, redo, object edits)
+  // refreshes the legend counts and boxes too, so the view never shows stale numbers.
+  const bool partial = pointsOnly && tools_->active();
+  view->scene().labelsChanged(partial ? store_->lastChangedPoints() : std::span<const uint32_t>{});
   view->refresh();
   if (!pointsOnly) refreshObjects();
   statsTimer_->start(300);  // debounced: a brush stroke re-scores once it rests
+}
+
+void LabelController::onGestureFinished(bool changed) {
+  const LabelEdit* edit = changed ? store_->lastEdit() : nullptr;
+  const Frame* frame = store_->frame();
+  if (!edit || !frame) return;
+  int points = 0;
+  std::optional<uint32_t> created;
+  if (const auto* p = dynamic_cast<const PointLabelsEdit*>(edit)) points = int(p->changedPoints().size());
+  if (const auto* c = dynamic_cast<const CompoundEdit*>(edit)) {
+    for (const auto& part : c->parts()) {
+      if (const auto* p = dynamic_cast<const PointLabelsEdit*>(part.get()))
+        points += int(p->changedPoints().size());
+      if (const auto* o = dynamic_cast<const ObjectEdit*>(part.get()); o && !o->before() && o->after())
+        created = o->after()->id;
+    }
+  }
+  const double share = frame->size() ? 100.0 * points / static_cast<double>(frame->size()) : 0.0;
+  message(tr("%1 (%2 % of the frame)").arg(store_->describe(*edit)).arg(share, 0, 'f', share < 1 ? 2 : 0),
+          8000);
+  if (created) {
+    refreshObjects();
+    objects_->selectObject(*created);  // selected in the list, highlighted in the view
+  }
+}
+
+void LabelController::updateModified() {
+  window_->setWindowModified(!store_->dirtyFrames().empty());
 }
 
 void LabelController::refreshObjects() {
@@ -474,6 +526,7 @@ bool LabelController::saveLabels() {
     message(q(e.what()), 10000);
     return false;
   }
+  updateModified();
   message(tr("Labels of frame %1 saved to %2").arg(store_->frame()->index).arg(store_->saveRoot()));
   return true;
 }
@@ -531,6 +584,11 @@ void LabelController::evaluateNow() {
     EvalOptions options;  // the whole frame; the source's sensor places the object map's channel region
     if (const auto sensor = window_->controller()->sensor())
       options.roi = RegionOfInterest({}, withElevations(*sensor));
+    try {
+      if (!stats_->scoreAllClasses()) options.scoredClasses = predictedClassIds(plugin, store_->classes());
+    } catch (const Error& e) {
+      message(q(e.what()), 8000);  // a declared class the table lacks: score everything
+    }
     evaluator_ = std::make_unique<Evaluator>(std::move(plugin), std::move(options));
     evaluatorPlugin_ = r.algorithm;
   }
@@ -542,48 +600,6 @@ void LabelController::evaluateNow() {
   stats_->showEvaluation(frameEval_ ? &*frameEval_ : nullptr, evaluator_.get(), store_->classes());
   plots_->showEvaluation(evaluator_.get(), &evaluator_->plugin());
   Q_EMIT evaluated();
-}
-
-}  // namespace lb
-
-namespace lb {
-
-QStringList LabelController::exportSessionReport(const QString& directory) {
-  if (!evaluator_ || evaluator_->frameCount() == 0) {
-    message(tr("Nothing scored yet: the session report needs an algorithm result and labels"));
-    return {};
-  }
-  const ParameterValues parameters = window_->algorithmPanel()->values();
-  const EvalReportInput in{*evaluator_, parameters, store_->classes(), sessionSource_.toStdString()};
-  QStringList written;
-  try {
-    makeDirectories(directory.toStdString());
-    const std::pair<const char*, std::string> files[] = {
-        {"report.json", evalJson(in)}, {"report.csv", evalCsv(in)}, {"report.md", evalMarkdown(in)}};
-    for (const auto& [name, text] : files) {
-      const QString path = directory + QLatin1Char('/') + QLatin1String(name);
-      writeFileAtomic(path.toStdString(), text);
-      written << path;
-    }
-  } catch (const Error& e) {
-    message(q(e.what()), 10000);
-    return {};
-  }
-  // The plots as drawn in the Plots dock (rendered on demand when the dock is hidden).
-  plots_->showEvaluation(evaluator_.get(), &evaluator_->plugin());
-  for (const auto& [view, name] : {std::pair{plots_->stageTimes(), "plot_stage_times.png"},
-                                   std::pair{plots_->frameCounts(), "plot_frame_counts.png"},
-                                   std::pair{plots_->objectMap(), "plot_object_map.png"}}) {
-    const QImage image = view->grabFramebuffer();
-    const QString path = directory + QLatin1Char('/') + QLatin1String(name);
-    if (image.isNull() || !image.save(path)) {
-      message(tr("%1: the plot could not be rendered (open the Plots panel once)").arg(path), 10000);
-      continue;
-    }
-    written << path;
-  }
-  message(tr("Session report written to %1").arg(directory));
-  return written;
 }
 
 }  // namespace lb

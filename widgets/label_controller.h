@@ -97,6 +97,8 @@ class LabelController : public QObject {
   void startLabelSession(const QString& source, const QString& labelsRoot);
   void offerRecovery();
   void refreshObjects();
+  void onGestureFinished(bool changed);
+  void updateModified();  // the window title's [*]: some frame has unsaved labels
   void message(const QString& text, int ms = 4000);
   bool eventFilter(QObject* watched, QEvent* event) override;  // asks before closing with unsaved labels
 

@@ -146,9 +146,46 @@ bool LabelStore::push(std::unique_ptr<LabelEdit> edit) {
   if (!current_ || !edit) return false;
   LabelDocument& doc = *current_->doc;
   const uint64_t before = doc.generation();
-  current_->stack->push(
-      new LabelCommand(doc, std::move(edit), [this, d = &doc](const LabelEdit& e, bool) { onEdit(*d, e); }));
+  current_->stack->push(new LabelCommand(
+      doc, std::move(edit), [this, d = &doc](const LabelEdit& e, bool) { onEdit(*d, e); },
+      [this](const LabelEdit& e) { return describe(e); }));
   return doc.generation() != before;
+}
+
+QString LabelStore::describe(const LabelEdit& edit) const {
+  const auto name = [this](uint16_t id) { return QString::fromStdString(classes_.nameOf(id)); };
+  if (const auto* points = dynamic_cast<const PointLabelsEdit*>(&edit)) {
+    const int n = static_cast<int>(points->changedPoints().size());
+    if (const auto label = points->uniformLabel()) {
+      if (labelClass(*label) == 0) return tr("Erase %Ln point(s)", nullptr, n);
+      return tr("Label %Ln point(s) as %1", nullptr, n).arg(name(labelClass(*label)));
+    }
+    return tr("Change %Ln point label(s)", nullptr, n);
+  }
+  const ObjectEdit* object = dynamic_cast<const ObjectEdit*>(&edit);
+  int points = 0;
+  if (const auto* compound = dynamic_cast<const CompoundEdit*>(&edit)) {
+    for (const auto& part : compound->parts()) {
+      if (const auto* o = dynamic_cast<const ObjectEdit*>(part.get())) object = o;
+      if (const auto* p = dynamic_cast<const PointLabelsEdit*>(part.get()))
+        points += static_cast<int>(p->changedPoints().size());
+    }
+  }
+  if (object && !object->before() && object->after())
+    return tr("Create %1 object %2 (%Ln point(s))", nullptr, points)
+        .arg(name(object->after()->classId))
+        .arg(object->after()->id);
+  if (object && object->before() && !object->after())
+    return tr("Delete %1 object %2").arg(name(object->before()->classId)).arg(object->before()->id);
+  if (object && object->after())
+    return tr("Edit %1 object %2").arg(name(object->after()->classId)).arg(object->after()->id);
+  return QString::fromStdString(edit.description());
+}
+
+const LabelEdit* LabelStore::lastEdit() const {
+  if (!current_ || current_->stack->index() == 0) return nullptr;
+  const auto* c = dynamic_cast<const LabelCommand*>(current_->stack->command(current_->stack->index() - 1));
+  return c ? &c->edit() : nullptr;
 }
 
 void LabelStore::onEdit(const LabelDocument& doc, const LabelEdit& edit) {

@@ -74,6 +74,11 @@ class LabelStore : public QObject {
   void autosaveNow();
   RecoveryStore& recoveryStore() { return *recovery_; }
 
+  // The undo text of an edit that has run: "Label 5,100 points as vegetation", "Create pole object 3".
+  QString describe(const LabelEdit& edit) const;
+  // The edit the next undo reverts (null when there is none), e.g. to report a finished stroke.
+  const LabelEdit* lastEdit() const;
+
   // After labelsChanged: the points the last edit changed (empty = refresh everything).
   std::span<const uint32_t> lastChangedPoints() const { return lastChanged_; }
 

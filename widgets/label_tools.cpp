@@ -111,6 +111,7 @@ bool LabelTools::begin(QPointF pos) {
     return false;
   }
   active_ = true;
+  changed_ = false;
   mergeKey_ = newMergeKey();
   start_ = last_ = pos;
   path_.clear();
@@ -152,7 +153,8 @@ void LabelTools::end(QPointF pos) {
         Q_EMIT message(tr("No points in the rectangle: no object created"));
       } else {
         try {
-          store_->push(createObjectEdit(*store_->frame(), *store_->document(), lastSelection_, class_));
+          changed_ |=
+              store_->push(createObjectEdit(*store_->frame(), *store_->document(), lastSelection_, class_));
         } catch (const Error& e) {
           Q_EMIT message(QString::fromUtf8(e.what()));
         }
@@ -173,6 +175,7 @@ void LabelTools::end(QPointF pos) {
   // The stroke is over: the legend counts and boxes catch up with the partial recolours.
   view_->scene().labelsChanged();
   view_->refresh();
+  Q_EMIT gestureFinished(changed_);
 }
 
 void LabelTools::brushAt(QPointF from, QPointF to) {
@@ -206,9 +209,9 @@ void LabelTools::applySelection(std::vector<uint32_t> points) {
   if (points.empty()) return;
   const int key = (tool_ == LabelTool::Brush || tool_ == LabelTool::Erase) ? mergeKey_ : -1;
   if (tool_ == LabelTool::Erase)
-    store_->push(eraseEdit(std::move(points), key));
+    changed_ |= store_->push(eraseEdit(std::move(points), key));
   else
-    store_->push(assignClassEdit(std::move(points), class_, assign_, key));
+    changed_ |= store_->push(assignClassEdit(std::move(points), class_, assign_, key));
 }
 
 bool LabelTools::eventFilter(QObject* watched, QEvent* event) {

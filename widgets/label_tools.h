@@ -60,6 +60,9 @@ class LabelTools : public QObject {
   void toolChanged(lb::LabelTool tool);
   void brushRadiusChanged(double pixels);
   void message(const QString& text);
+  // A gesture (stroke, rectangle, lasso, object) ended; when it changed labels, its edit is the store's
+  // last one.
+  void gestureFinished(bool changedLabels);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -80,6 +83,7 @@ class LabelTools : public QObject {
   std::optional<CameraMatrices> cameraOverride_;
   ScreenProjection projection_;
   bool active_ = false;
+  bool changed_ = false;  // the gesture in progress changed labels
   int mergeKey_ = -1;
   QPointF start_, last_;
   QPolygonF path_;

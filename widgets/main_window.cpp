@@ -29,8 +29,11 @@
 #include "lidarbench/plugin/preset.h"
 #include "lidarbench/resources.h"
 #include "menu_order.h"
+#include "message_panel.h"
 #include "orbit_benchmark.h"
 #include "pipeline_controller.h"
+#include "playback_controller.h"
+#include "plugin_settings.h"
 #include "point_cloud_view.h"
 #include "session.h"
 #include "source_loader.h"
@@ -48,7 +51,6 @@ QString q(const std::string& s) {
 double ema(double previous, double value) {
   return previous <= 0 ? value : 0.8 * previous + 0.2 * value;
 }
-constexpr const char* kSettingsPlugins = "plugins/";
 }  // namespace
 
 MainWindow::MainWindow(const PluginRegistry& registry, Options options, QWidget* parent)
@@ -62,9 +64,12 @@ MainWindow::MainWindow(const PluginRegistry& registry, Options options, QWidget*
   auto* layout = new QVBoxLayout(central);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
+  messages_ = new MessagePanel;
   view_ = new PointCloudView;
   view_->setObjectName(QStringLiteral("pointCloudView"));
   timeline_ = new Timeline;
+  playback_ = new PlaybackController(controller_, timeline_, this);
+  layout->addWidget(messages_);
   layout->addWidget(view_, 1);
   layout->addWidget(timeline_);
   setCentralWidget(central);
@@ -88,17 +93,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, Options options, QWidget*
   connect(view_, &PointCloudView::pointFocused, this,
           [this](uint32_t i) { statusBar()->showMessage(tr("Focused on point %1").arg(i), 3000); });
 
-  connect(timeline_, &Timeline::playRequested, this, [this](bool play) {
-    if (play)
-      controller_->pipeline().play();
-    else
-      controller_->pipeline().pause();
-    refreshPanels();
-  });
-  connect(timeline_, &Timeline::stepRequested, this, [this](int d) { controller_->pipeline().step(d); });
-  connect(timeline_, &Timeline::seekRequested, this, [this](qint64 i) { controller_->pipeline().seek(i); });
-  connect(timeline_, &Timeline::loopChanged, this, [this](bool l) { controller_->pipeline().setLoop(l); });
-  connect(timeline_, &Timeline::rateChanged, this, [this](double r) { controller_->pipeline().setRate(r); });
+  connect(playback_, &PlaybackController::changed, this, &MainWindow::refreshPanels);
 
   connect(sourcePanel_, &SourcePanel::sourceRequested, this,
           [this](const QString& spec, const SourceOptions& o) { openSource(spec, o); });
@@ -135,6 +130,7 @@ MainWindow::MainWindow(const PluginRegistry& registry, Options options, QWidget*
       settings.value(QStringLiteral("colorMode"), QStringLiteral("class")).toString().toStdString());
   setColorMode(mode.value_or(render::ColorMode::Class));
   view_->scene().setPointSize(AppSettings::defaultPointSize());
+  view_->scene().setAutoBackground(true);  // dark or light, whichever the classes on screen read on
   resize(1400, 900);
   rebuildRecentMenu();
   labels_ = new LabelController(this);  // before restoreState: its docks and toolbar are in the saved layout
@@ -338,26 +334,16 @@ void MainWindow::buildMenus() {
   algo->addSeparator();
   addBatchRunAction(algo, this);  // batch_run.cpp
 
-  // Playback
-  QMenu* play = standardMenu(this, StandardMenu::Playback, tr("&Playback"));
-  playAction_ = play->addAction(tr("&Play / Pause"), this, [this] {
-    if (controller_->stats().playing)
-      controller_->pipeline().pause();
-    else
-      controller_->pipeline().play();
-  });
-  playAction_->setShortcut(QKeySequence(Qt::Key_Space));
-  play->addAction(tr("&Next Frame"), this, [this] { controller_->pipeline().step(1); })
-      ->setShortcut(QKeySequence(tr("Ctrl+Right")));
-  play->addAction(tr("P&revious Frame"), this, [this] { controller_->pipeline().step(-1); })
-      ->setShortcut(QKeySequence(tr("Ctrl+Left")));
-  play->addAction(tr("&First Frame"), this, [this] { controller_->pipeline().seek(0); })
-      ->setShortcut(QKeySequence(tr("Ctrl+Home")));
+  // Playback (playback_controller.cpp)
+  playback_->installMenu(standardMenu(this, StandardMenu::Playback, tr("&Playback")));
 
   // Edit → Preferences and Help (desktop_menus.cpp)
   addDesktopMenus(this, [this](double pixels) {
     view_->scene().setPointSize(pixels);
     view_->refresh();
+  });
+  standardMenu(this, StandardMenu::Help, tr("&Help"))->addAction(tr("&Messages…"), this, [this] {
+    messages_->showLog(this);
   });
 }
 
@@ -377,21 +363,11 @@ void MainWindow::startDefault() {
   std::optional<ParameterValues> values;
   // The conveyor preset shipped with idler.density (tuned on this scene) unless the user saved values.
   const PluginInfo* info = plugin.isEmpty() ? nullptr : registry_.find(plugin.toStdString());
-  std::string id = plugin.toStdString();
-  std::replace(id.begin(), id.end(), '.', '_');
-  const std::string presetName = "presets/" + id + "_conveyor.yaml";  // e.g. idler_density_conveyor.yaml
-  QSettings settings;
-  settings.beginGroup(QStringLiteral("plugins"));
-  if (info && !settings.childGroups().contains(plugin)) {
-    if (const auto text = embeddedResource(presetName)) {
-      try {
-        ParameterValues v = info->schema.defaults();
-        const Preset preset = parsePreset(*text, *info, presetName);
-        for (const auto& [k, val] : preset.parameters.all()) v.set(k, val);
-        values = v;
-      } catch (const Error& e) {
-        showError(QString::fromUtf8(e.what()));
-      }
+  if (info && !hasSavedPluginParameters(*info)) {
+    try {
+      values = conveyorPreset(*info);
+    } catch (const Error& e) {
+      showError(QString::fromUtf8(e.what()));
     }
   }
   selectPlugin(plugin, values);
@@ -413,7 +389,9 @@ bool MainWindow::openSource(const QString& spec, const SourceOptions& options) {
     showError(loaded.error);
     return false;
   }
-  controller_->adoptSource(spec, std::move(loaded.source));
+  const bool play = PlaybackController::playsOnOpen(loaded.source->kind());
+  controller_->adoptSource(spec, std::move(loaded.source), play);
+  timeline_->clear();
   accumulator_.clear();
   sourcePanel_->setCurrent(spec);
   QSettings().setValue(QStringLiteral("recentSources"), sourcePanel_->recent());
@@ -423,9 +401,11 @@ bool MainWindow::openSource(const QString& spec, const SourceOptions& options) {
   else
     view_->scene().setSensorPose(std::nullopt);
   firstViewFit_ = true;
-  setWindowTitle(tr("%1 – LidarBench").arg(spec));
+  colorForNewSource_ = true;  // the first frame decides: class colours when labeled, else height
+  setWindowTitle(tr("%1[*] – LidarBench").arg(spec));  // [*]: unsaved labels (LabelController)
   statusBar()->showMessage(tr("Opened %1").arg(spec), 4000);
   lastError_.clear();
+  messages_->dismiss();
   return true;
 }
 
@@ -434,7 +414,7 @@ bool MainWindow::selectPlugin(const QString& id, std::optional<ParameterValues> 
     ParameterValues v;
     if (!id.isEmpty()) {
       const PluginInfo& info = registry_.get(id.toStdString());
-      v = values ? *values : savedParameters(info);
+      v = values ? *values : savedPluginParameters(info);
       algorithmPanel_->selectPlugin(id, v);
       v = algorithmPanel_->values();
     } else {
@@ -450,29 +430,9 @@ bool MainWindow::selectPlugin(const QString& id, std::optional<ParameterValues> 
   return true;
 }
 
-ParameterValues MainWindow::savedParameters(const PluginInfo& info) const {
-  QSettings settings;
-  ParameterValues v = info.schema.defaults();
-  settings.beginGroup(QLatin1String(kSettingsPlugins) + q(info.id));
-  for (const ParameterSpec& s : info.schema.specs()) {
-    const QString text = settings.value(q(s.key)).toString();
-    if (text.isEmpty()) continue;
-    try {
-      v.set(s.key, info.schema.parseValue(s.key, text.toStdString()));
-    } catch (const Error&) {
-      // A saved value the current schema refuses (plugin updated): keep the default.
-    }
-  }
-  return v;
-}
-
 void MainWindow::saveParameters() {
-  const PluginInfo* info = algorithmPanel_->plugin();
-  if (!info) return;
-  QSettings settings;
-  settings.beginGroup(QLatin1String(kSettingsPlugins) + q(info->id));
-  const ParameterValues values = algorithmPanel_->values();
-  for (const auto& [k, v] : values.all()) settings.setValue(q(k), q(valueToString(v)));
+  if (const PluginInfo* info = algorithmPanel_->plugin())
+    savePluginParameters(*info, algorithmPanel_->values());
 }
 
 void MainWindow::setAccumulation(int frames) {
@@ -515,10 +475,15 @@ void MainWindow::onResult() {
       truth = nullptr;
     }
   }
+  if (colorForNewSource_) {
+    colorForNewSource_ = false;
+    const bool labeled = truth || r.input.frame->has(Frame::kLabels);
+    setColorMode(labeled ? render::ColorMode::Class : render::ColorMode::Height);
+  }
   if (labels_) truth = labels_->attach(r.input.frame, truth);  // the labels being edited
   view_->setData(accumulator_.push({r.input.frame, truth, r.result}));
   if (firstViewFit_ && !r.input.frame->empty()) {
-    view_->scene().resetCamera();
+    view_->resetView();  // new data fills the view (stray points ignored)
     firstViewFit_ = false;
   }
   const PluginInfo* info = r.algorithm.empty() ? nullptr : registry_.find(r.algorithm);
@@ -529,6 +494,8 @@ void MainWindow::onResult() {
   pendingLatency_ = true;
   ++framesShown_;
   frameLabel_->setText(tr("Frame %1").arg(r.input.frame->index));
+  timeline_->setStats(controller_->stats());
+  timeline_->setShownFrame(r.input.frame->index);  // one frame number: the frame on screen
   pointsLabel_->setText(tr("%n point(s)", nullptr, static_cast<int>(r.input.frame->size())));
   if (r.result && !r.result->message.empty()) statusBar()->showMessage(q(r.result->message), 4000);
 }
@@ -580,6 +547,7 @@ void MainWindow::refreshPanels() {
 void MainWindow::showError(const QString& message) {
   lastError_ = message;
   statusBar()->showMessage(message, 10000);
+  messages_->showError(message);
   if (options_.trace) std::cerr << "lidarbench: " << message.toStdString() << "\n";
 }
 
@@ -613,9 +581,10 @@ void MainWindow::applySession(const Session& s) {
   } else {
     selectPlugin(QString());
   }
-  setColorMode(render::colorModeFromName(s.color).value_or(render::ColorMode::Class));
   view_->scene().setPointSize(s.pointSize);
   if (!openSource(q(s.source))) return;
+  colorForNewSource_ = false;  // the session's colour mode, not the per-kind default
+  setColorMode(render::colorModeFromName(s.color).value_or(render::ColorMode::Class));
   if (s.view) {
     view_->scene().setCameraState(*s.view);
     firstViewFit_ = false;

@@ -21,7 +21,9 @@ namespace lb {
 
 class AlgorithmPanel;
 class LabelController;
+class MessagePanel;
 class PipelineController;
+class PlaybackController;
 class PointCloudView;
 class SourcePanel;
 class StageView;
@@ -72,6 +74,8 @@ class MainWindow : public QMainWindow {
   TimingPanel* timingPanel() const { return timingPanel_; }
   PipelineController* controller() const { return controller_; }
   LabelController* labelController() const { return labels_; }
+  PlaybackController* playback() const { return playback_; }
+  MessagePanel* messages() const { return messages_; }
   // Keeps the last `frames` frames on screen as one cloud (1 = off).
   void setAccumulation(int frames);
   int64_t framesShown() const { return framesShown_; }
@@ -93,7 +97,6 @@ class MainWindow : public QMainWindow {
   void showError(const QString& message);
   void setColorMode(render::ColorMode mode);
   void saveParameters();
-  ParameterValues savedParameters(const PluginInfo& info) const;
   void rebuildRecentMenu();
   void runOrbitBenchmark();
   void applySession(const Session& s);
@@ -116,7 +119,8 @@ class MainWindow : public QMainWindow {
   QMenu* pluginMenu_ = nullptr;
   QActionGroup* pluginGroup_ = nullptr;
   QActionGroup* colorGroup_ = nullptr;
-  QAction* playAction_ = nullptr;
+  PlaybackController* playback_ = nullptr;
+  MessagePanel* messages_ = nullptr;
   QLabel* frameLabel_ = nullptr;
   QLabel* pointsLabel_ = nullptr;
   QLabel* procLabel_ = nullptr;
@@ -127,6 +131,7 @@ class MainWindow : public QMainWindow {
   QElapsedTimer sinceStart_;
   bool firstFrameSeen_ = false;
   bool firstViewFit_ = true;
+  bool colorForNewSource_ = false;
   bool pendingLatency_ = false;
   int64_t framesShown_ = 0;
   double procMsEma_ = 0, renderMsEma_ = 0, latencyMsEma_ = 0;

@@ -41,7 +41,11 @@ ObjectPanel::ObjectPanel(QWidget* parent) : QWidget(parent), tree_(new QTreeWidg
   layout->addWidget(tree_, 1);
   layout->addLayout(grid);
   layout->addWidget(delete_);
-  connect(tree_, &QTreeWidget::currentItemChanged, this, [this] { showSelected(); });
+  connect(tree_, &QTreeWidget::currentItemChanged, this, [this] {
+    showSelected();
+    const auto id = selectedObject();
+    Q_EMIT selectionChanged(id ? static_cast<qint64>(*id) : -1);
+  });
   connect(delete_, &QPushButton::clicked, this, [this] {
     if (const auto id = selectedObject()) Q_EMIT deleteRequested(*id);
   });

@@ -32,6 +32,7 @@ class ObjectPanel : public QWidget {
   void moveRequested(uint32_t id, const lb::Vec3d& delta);
   void resizeRequested(uint32_t id, const lb::Vec3d& min, const lb::Vec3d& max);
   void deleteRequested(uint32_t id);
+  void selectionChanged(qint64 id);  // -1 = none
 
  private:
   void showSelected();

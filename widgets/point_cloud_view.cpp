@@ -144,13 +144,12 @@ double PointCloudView::renderNow() {
 }
 
 void PointCloudView::setView(render::ViewPreset view) {
-  scene_->setView(view);
+  scene_->frameData(view, height() > 0 ? static_cast<double>(width()) / height() : 4.0 / 3.0);
   refresh();
 }
 
 void PointCloudView::resetView() {
-  scene_->resetCamera();
-  refresh();
+  setView(render::ViewPreset::Iso);
 }
 
 render::CameraSnapshot PointCloudView::cameraSnapshot() const {

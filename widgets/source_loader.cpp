@@ -43,6 +43,10 @@ SourceLoadOutcome SourceLoader::open(QWidget* parent, const QString& spec, const
     try {
       if (before) before();
       source = lb::openSource(path, options);
+      // A recording whose first frame cannot be read is refused here, so the previous source stays on
+      // screen instead of an empty view (datasets and captures read their frames lazily).
+      if (source->kind() == FrameSource::Kind::Recording && source->frameCount().value_or(1) > 0)
+        (void)source->readFrame(0);
     } catch (const std::bad_alloc&) {
       error = QCoreApplication::translate("lb::SourceLoader", "%1: out of memory while opening")
                   .arg(QString::fromStdString(path));

@@ -1,5 +1,6 @@
 #include "stats_panel.h"
 
+#include <QCheckBox>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
@@ -50,7 +51,18 @@ void fillObjects(QTreeWidgetItem* parent, const ObjectMetrics& m, const ClassTab
 
 }  // namespace
 
-StatsPanel::StatsPanel(QWidget* parent) : QWidget(parent), tree_(new QTreeWidget), summary_(new QLabel) {
+StatsPanel::StatsPanel(QWidget* parent)
+    : QWidget(parent),
+      tree_(new QTreeWidget),
+      summary_(new QLabel),
+      scope_(new QLabel),
+      scoreAll_(new QCheckBox(tr("Score all classes"))) {
+  scoreAll_->setObjectName(QStringLiteral("scoreAllClasses"));
+  scoreAll_->setToolTip(
+      tr("Off: only the classes the plugin declares it predicts are scored, so objects of "
+         "classes it never outputs are not counted as missed"));
+  scope_->setObjectName(QStringLiteral("scoreScope"));
+  scope_->setWordWrap(true);
   tree_->setObjectName(QStringLiteral("statsTree"));
   tree_->setColumnCount(8);
   tree_->setHeaderLabels(
@@ -61,9 +73,12 @@ StatsPanel::StatsPanel(QWidget* parent) : QWidget(parent), tree_(new QTreeWidget
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(summary_);
+  layout->addWidget(scope_);
+  layout->addWidget(scoreAll_);
   layout->addWidget(tree_, 1);
   layout->addWidget(reset);
   connect(reset, &QPushButton::clicked, this, &StatsPanel::resetRequested);
+  connect(scoreAll_, &QCheckBox::toggled, this, &StatsPanel::scoreAllClassesChanged);
   showEvaluation(nullptr, nullptr, ClassTable::builtin());
 }
 
@@ -94,6 +109,14 @@ void StatsPanel::showEvaluation(const FrameEvaluation* frame, const Evaluator* s
                   session->objects(), classes);
   }
   for (int i = 0; i < tree_->topLevelItemCount(); ++i) tree_->topLevelItem(i)->setExpanded(true);
+  QStringList scored;
+  if (session)
+    for (uint16_t c : session->options().scoredClasses) scored << QString::fromStdString(classes.nameOf(c));
+  scope_->setText(!session           ? QString()
+                  : scored.isEmpty() ? tr("Scoring all classes")
+                                     : tr("Scoring %1 (the classes %2 predicts)")
+                                           .arg(scored.join(QStringLiteral(", ")),
+                                                QString::fromStdString(session->plugin().id)));
   if (!frame)
     summary_->setText(tr("Nothing scored: the frame needs an algorithm result and labels."));
   else
@@ -102,6 +125,10 @@ void StatsPanel::showEvaluation(const FrameEvaluation* frame, const Evaluator* s
                           .arg(frame->pointCount)
                           .arg(frame->pointsInRoi)
                           .arg(frame->detections));
+}
+
+bool StatsPanel::scoreAllClasses() const {
+  return scoreAll_->isChecked();
 }
 
 QTreeWidgetItem* StatsPanel::row(const QString& section, const QString& className) const {

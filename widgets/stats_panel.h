@@ -6,6 +6,7 @@
 #include "lidarbench/class_table.h"
 #include "lidarbench/eval/evaluator.h"
 
+class QCheckBox;
 class QLabel;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -21,16 +22,22 @@ class StatsPanel : public QWidget {
   // `frame` null = nothing scored on screen (no algorithm result or no labels).
   void showEvaluation(const FrameEvaluation* frame, const Evaluator* session, const ClassTable& classes);
   QTreeWidget* tree() const { return tree_; }
+  // "Score all classes" (off: only the classes the plugin declares it predicts).
+  QCheckBox* scoreAllBox() const { return scoreAll_; }
+  bool scoreAllClasses() const;
   // The row of `className` under a section ("frame points", "frame objects", "session points",
   // "session objects"), for tests and tooltips; null when absent.
   QTreeWidgetItem* row(const QString& section, const QString& className) const;
 
  Q_SIGNALS:
   void resetRequested();
+  void scoreAllClassesChanged(bool all);
 
  private:
   QTreeWidget* tree_;
   QLabel* summary_;
+  QLabel* scope_;
+  QCheckBox* scoreAll_;
 };
 
 }  // namespace lb

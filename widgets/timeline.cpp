@@ -7,28 +7,36 @@
 #include <QSlider>
 #include <QStyle>
 #include <QToolButton>
+#include <algorithm>
+#include <optional>
 
 namespace lb {
+
+namespace {
+QToolButton* button(QStyle* style, QStyle::StandardPixmap icon, const QString& tip, const char* name) {
+  auto* b = new QToolButton;
+  b->setIcon(style->standardIcon(icon));
+  b->setToolTip(tip);
+  b->setObjectName(QLatin1String(name));
+  return b;
+}
+}  // namespace
 
 Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   auto* h = new QHBoxLayout(this);
   h->setContentsMargins(4, 2, 4, 2);
-  back_ = new QToolButton;
-  back_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
-  back_->setToolTip(tr("Previous frame"));
-  play_ = new QToolButton;
-  play_->setObjectName(QStringLiteral("playButton"));
-  play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-  play_->setToolTip(tr("Play / pause"));
-  forward_ = new QToolButton;
-  forward_->setIcon(style()->standardIcon(QStyle::SP_MediaSkipForward));
-  forward_->setToolTip(tr("Next frame"));
+  first_ = button(style(), QStyle::SP_MediaSkipBackward, tr("First frame (Ctrl+Home)"), "firstButton");
+  back_ = button(style(), QStyle::SP_MediaSeekBackward, tr("Previous frame (Ctrl+Left)"), "stepBackButton");
+  play_ = button(style(), QStyle::SP_MediaPlay, tr("Play / pause (Space)"), "playButton");
+  forward_ = button(style(), QStyle::SP_MediaSeekForward, tr("Next frame (Ctrl+Right)"), "stepForwardButton");
+  last_ = button(style(), QStyle::SP_MediaSkipForward, tr("Last frame (Ctrl+End)"), "lastButton");
   slider_ = new QSlider(Qt::Horizontal);
   slider_->setObjectName(QStringLiteral("timelineSlider"));
   slider_->setRange(0, 0);
   slider_->setToolTip(tr("Scrub through the recording"));
   position_ = new QLabel(QStringLiteral("–"));
-  position_->setMinimumWidth(110);
+  position_->setObjectName(QStringLiteral("timelinePosition"));
+  position_->setMinimumWidth(140);
   loop_ = new QCheckBox(tr("Loop"));
   rate_ = new QDoubleSpinBox;
   rate_->setRange(0.1, 200);
@@ -38,7 +46,7 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   rate_->setToolTip(tr("Playback rate in frames per second"));
   live_ = new QLabel;
   live_->setObjectName(QStringLiteral("liveCounters"));
-  for (QWidget* w : std::initializer_list<QWidget*>{back_, play_, forward_}) h->addWidget(w);
+  for (QWidget* w : std::initializer_list<QWidget*>{first_, back_, play_, forward_, last_}) h->addWidget(w);
   h->addWidget(slider_, 1);
   h->addWidget(position_);
   h->addWidget(loop_);
@@ -47,8 +55,10 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
   live_->hide();
 
   connect(play_, &QToolButton::clicked, this, [this] { Q_EMIT playRequested(!playing_); });
+  connect(first_, &QToolButton::clicked, this, [this] { Q_EMIT seekRequested(0); });
   connect(back_, &QToolButton::clicked, this, [this] { Q_EMIT stepRequested(-1); });
   connect(forward_, &QToolButton::clicked, this, [this] { Q_EMIT stepRequested(1); });
+  connect(last_, &QToolButton::clicked, this, &Timeline::lastRequested);
   connect(slider_, &QSlider::sliderMoved, this, [this](int v) { Q_EMIT seekRequested(v); });
   connect(slider_, &QSlider::actionTriggered, this, [this](int action) {
     if (action != QAbstractSlider::SliderMove) Q_EMIT seekRequested(slider_->sliderPosition());
@@ -59,28 +69,18 @@ Timeline::Timeline(QWidget* parent) : QWidget(parent) {
 
 void Timeline::setStats(const PipelineStats& st) {
   playing_ = st.playing;
+  live_source_ = st.live;
+  count_ = st.frameCount;
   play_->setIcon(style()->standardIcon(st.playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   const bool seekable = !st.live;
-  back_->setEnabled(seekable);
-  forward_->setEnabled(seekable);
+  for (QWidget* w : std::initializer_list<QWidget*>{first_, back_, forward_}) w->setEnabled(seekable);
+  last_->setEnabled(seekable && st.frameCount.has_value());
   slider_->setVisible(seekable);
   loop_->setVisible(seekable);
   rate_->setVisible(seekable);
   if (!rate_->hasFocus() && st.rate > 0) {
     const QSignalBlocker block(rate_);
     rate_->setValue(st.rate);
-  }
-  if (seekable) {
-    const int64_t count = st.frameCount.value_or(std::max<int64_t>(st.currentIndex + 1, 1));
-    if (!slider_->isSliderDown()) {
-      const QSignalBlocker block(slider_);
-      slider_->setRange(0, static_cast<int>(std::max<int64_t>(count - 1, 0)));
-      slider_->setValue(static_cast<int>(std::max<int64_t>(st.currentIndex, 0)));
-    }
-    position_->setText(st.frameCount ? tr("%1 / %2").arg(st.currentIndex).arg(*st.frameCount - 1)
-                                     : tr("%1 / ∞").arg(st.currentIndex));
-  } else {
-    position_->setText(tr("frame %1").arg(st.currentIndex));
   }
   live_->setVisible(st.live);
   if (st.live) {
@@ -90,6 +90,42 @@ void Timeline::setStats(const PipelineStats& st) {
     parts << tr("dropped (slow processing) %1").arg(st.dropped);
     live_->setText(parts.join(QStringLiteral(" · ")));
   }
+  refreshPosition();
+}
+
+void Timeline::setShownFrame(int64_t index) {
+  shown_ = index;
+  refreshPosition();
+}
+
+void Timeline::clear() {
+  shown_ = -1;
+  count_.reset();
+  refreshPosition();
+}
+
+QString Timeline::positionText() const {
+  return position_->text();
+}
+
+void Timeline::refreshPosition() {
+  if (shown_ < 0) {
+    position_->setText(QStringLiteral("–"));
+    return;
+  }
+  if (live_source_) {
+    position_->setText(tr("frame %1").arg(shown_));
+    return;
+  }
+  const int64_t count = count_.value_or(shown_ + 1);
+  if (!slider_->isSliderDown()) {
+    const QSignalBlocker block(slider_);
+    slider_->setRange(0, static_cast<int>(std::max<int64_t>(count - 1, 0)));
+    slider_->setValue(static_cast<int>(shown_));
+  }
+  // The frame index (as in the dataset's file names) and its place among the frames, counted from 1.
+  position_->setText(count_ ? tr("frame %1 · %2 / %3").arg(shown_).arg(shown_ + 1).arg(*count_)
+                            : tr("frame %1 · %2 / ∞").arg(shown_).arg(shown_ + 1));
 }
 
 }  // namespace lb

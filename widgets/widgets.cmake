@@ -6,6 +6,7 @@ add_library(lidarbench_widgets STATIC
   frame_accumulator.cpp frame_accumulator.h
   pipeline_controller.cpp pipeline_controller.h
   algorithm_panel.cpp algorithm_panel.h
+  parameter_row.cpp parameter_row.h
   source_panel.cpp source_panel.h
   timeline.cpp timeline.h
   stage_view.cpp stage_view.h
@@ -17,7 +18,7 @@ add_library(lidarbench_widgets STATIC
   object_panel.cpp object_panel.h
   stats_panel.cpp stats_panel.h
   chart_view.cpp chart_view.h
-  label_controller.cpp label_controller.h
+  label_controller.cpp label_controller.h label_report.cpp
   session.cpp session.h
   main_window.cpp main_window.h
   app_settings.cpp app_settings.h
@@ -28,6 +29,9 @@ add_library(lidarbench_widgets STATIC
   desktop_menus.cpp desktop_menus.h
   file_drop.cpp file_drop.h
   source_loader.cpp source_loader.h
+  playback_controller.cpp playback_controller.h
+  plugin_settings.cpp plugin_settings.h
+  message_panel.cpp message_panel.h
   batch_run.cpp batch_run.h
   orbit_benchmark.cpp orbit_benchmark.h)
 target_include_directories(lidarbench_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

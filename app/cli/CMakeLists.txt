@@ -1,6 +1,7 @@
 # lidarbench-cli: the headless engine (DESIGN section 12). Each command lives in its own cmd_<name>.cpp.
 add_executable(lidarbench-cli main.cpp cli_util.cpp report_table.cpp cmd_plugins.cpp cmd_run.cpp cmd_convert.cpp cmd_eval.cpp
-               cmd_bench.cpp cmd_render.cpp cmd_simulate.cpp cmd_record.cpp cmd_replay.cpp)
+               cmd_bench.cpp cmd_render.cpp cmd_simulate.cpp cmd_record.cpp cmd_replay.cpp
+               eval_plots_cli.cpp)
 target_link_libraries(lidarbench-cli PRIVATE lidarbench_core lb_warnings)
 set(LB_CLI_EXTRA_LIBS "" CACHE INTERNAL "")
 install(TARGETS lidarbench-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -1,9 +1,11 @@
 // lidarbench-cli eval ALGO SOURCE [--labels DIR] [--set k=v]… [--preset FILE] [--frames N] [--match-radius M]
 //   [--roi SPEC]… [--channel-segment ZLOW,ZHIGH] [--sensor NAME --pose P] [--json F] [--csv F] [--markdown F]
+//   [--plots DIR] [--all-classes]
 #include <filesystem>
 #include <iostream>
 
 #include "cli_util.h"
+#include "eval_plots_cli.h"
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
 #include "lidarbench/eval/eval_report.h"
@@ -37,6 +39,18 @@ std::optional<SensorSetup> resolveSensor(const QCommandLineParser& parser, const
   return sensor;
 }
 
+// The plot files as the Markdown report links them: relative to the report's directory.
+std::vector<std::string> plotPathsFor(const std::string& plotsDir, const std::string& markdown,
+                                      const std::vector<std::string>& names) {
+  std::error_code ec;
+  const fs::path base =
+      markdown.empty() || markdown == "-" ? fs::current_path(ec) : fs::absolute(markdown, ec).parent_path();
+  const fs::path rel = fs::absolute(plotsDir, ec).lexically_relative(base);
+  std::vector<std::string> out;
+  for (const std::string& n : names) out.push_back((rel.empty() ? fs::path(n) : rel / n).generic_string());
+  return out;
+}
+
 }  // namespace
 
 int runEval(const QStringList& args) {
@@ -66,6 +80,12 @@ int runEval(const QStringList& args) {
                     QStringLiteral("F")});
   parser.addOption({QStringLiteral("markdown"), tr("Write a Markdown report to F ('-' = standard output)."),
                     QStringLiteral("F")});
+  parser.addOption({QStringLiteral("plots"),
+                    tr("Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; "
+                       "a Markdown report embeds them."),
+                    QStringLiteral("DIR")});
+  parser.addOption({QStringLiteral("all-classes"),
+                    tr("Score every class (default: only the classes the plugin declares it predicts).")});
   if (!parseCommand(parser, args, specOf("eval"), 2, 2)) return 0;
   const QStringList pos = parser.positionalArguments();
 
@@ -99,6 +119,8 @@ int runEval(const QStringList& args) {
 
   const std::optional<SensorSetup> sensor = resolveSensor(parser, *source);
   options.roi = RegionOfInterest(specs, sensor, segment);
+  if (!parser.isSet(QStringLiteral("all-classes")))
+    options.scoredClasses = predictedClassIds(setup.info, classes);
   Evaluator evaluator(setup.info, options);
   RunContext ctx;
   ctx.setSensor(sensor);
@@ -119,7 +141,9 @@ int runEval(const QStringList& args) {
     evaluator.add(frame, r, *truth);
   });
 
-  const EvalReportInput report{evaluator, setup.parameters, classes, toStd(pos[1])};
+  EvalReportInput report{evaluator, setup.parameters, classes, toStd(pos[1])};
+  if (const std::string plotsDir = toStd(parser.value(QStringLiteral("plots"))); !plotsDir.empty())
+    report.plots = plotPathsFor(plotsDir, mdOut, writeEvalPlots(plotsDir, evaluator));
   if (!jsonOut.empty()) writeOutput(jsonOut, evalJson(report));
   if (!csvOut.empty()) writeOutput(csvOut, evalCsv(report));
   if (!mdOut.empty()) writeOutput(mdOut, evalMarkdown(report));

@@ -31,7 +31,7 @@ const std::vector<CommandSpec>& commands() {
       {"eval",
        "eval ALGO SOURCE [--labels DIR] [--set k=v]... [--preset FILE] [--frames N] [--match-radius M] "
        "[--roi SPEC]... [--channel-segment ZLOW,ZHIGH] [--sensor NAME --pose P] [--json F] [--csv F] "
-       "[--markdown F]",
+       "[--markdown F] [--plots DIR] [--all-classes]",
        QT_TRANSLATE_NOOP("lb::cli::commands",
                          "Score an algorithm against labels: TP/FP/FN, precision, recall, timings."),
        runEval},

@@ -24,3 +24,9 @@ if(TARGET lidarbench)
 else()
   target_compile_definitions(test_cli_desktop PRIVATE LB_NO_GUI)
 endif()
+# eval --plots (offscreen, DISPLAY unset) and the predicted-classes default (issue 13).
+if(TARGET lidarbench_offscreen)
+  lb_add_qt_test(NAME test_cli_eval_plots SOURCES test_eval_plots.cpp LABELS cli LIBRARIES lidarbench_render
+                 TIMEOUT 600)
+  add_dependencies(test_cli_eval_plots lidarbench-cli lbplugin_idler_density)
+endif()

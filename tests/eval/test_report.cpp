@@ -103,7 +103,10 @@ class TestReport : public QObject {
     QCOMPARE(err.error, QJsonParseError::NoError);
     const QJsonObject root = doc.object();
     QCOMPARE(keysOf(root), sorted({"algorithm", "version", "parameters", "source", "frames", "roi",
-                                   "match_radius", "points", "objects", "timing", "point_counts"}));
+                                   "match_radius", "classes", "scored_classes", "points", "objects", "timing",
+                                   "point_counts"}));
+    QCOMPARE(root["classes"].toString(), QStringLiteral("all"));  // the plugin declares no predicted classes
+    QVERIFY(root["scored_classes"].isNull());
     QCOMPARE(root["algorithm"].toString(), QStringLiteral("test.algo"));
     QCOMPARE(root["version"].toString(), QStringLiteral("1.2.3"));
     QCOMPARE(root["parameters"].toObject()["k"].toDouble(), 0.5);

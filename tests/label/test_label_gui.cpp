@@ -4,6 +4,7 @@
 // writes a recovery file and a new window recovers the edits. Also measures the brush update through the
 // GUI path on 1 M points.
 #include <QApplication>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -416,6 +417,8 @@ class TestLabelGui : public QObject {
     tools()->setCurrentClass(kObstacle);
     QVERIFY(tools()->begin(screenOf(1.6f, 1.1f)));
     tools()->end(screenOf(2.9f, -0.6f));
+    // Every class, so the obstacle row (a class ground.z_threshold never predicts) is scored too.
+    labels()->statsPanel()->scoreAllBox()->setChecked(true);
     labels()->evaluateNow();
     const std::shared_ptr<const Frame> frame = store()->sharedFrame();
     QVERIFY(frame);

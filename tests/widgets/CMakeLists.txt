@@ -9,9 +9,22 @@ lb_add_qt_test(NAME test_widgets_gui SOURCES test_widgets_gui.cpp widget_test_ut
 lb_add_qt_test(NAME test_widgets_desktop SOURCES test_widgets_desktop.cpp widget_test_util.h LABELS widgets
                LIBRARIES lidarbench_widgets XVFB)
 target_compile_definitions(test_widgets_desktop PRIVATE QT_NO_KEYWORDS)
+# Issue 13: the workbench as annotators and tuners meet it (one test per reported problem).
+lb_add_qt_test(NAME test_workbench_ux SOURCES test_workbench_ux.cpp widget_test_util.h LABELS widgets
+               LIBRARIES lidarbench_widgets XVFB TIMEOUT 600)
+target_compile_definitions(test_workbench_ux PRIVATE QT_NO_KEYWORDS)
+add_dependencies(test_workbench_ux lbplugin_ground_z_threshold lbplugin_idler_density)
+if(TARGET lb_translations)
+  add_dependencies(test_workbench_ux lb_translations)  # English plural forms
+endif()
 lb_add_qt_test(NAME test_widgets_smoke SOURCES test_widgets_smoke.cpp widget_test_util.h LABELS widgets XVFB)
 # The tests use the built-in plugins and the executables.
 foreach(t test_widgets_pipeline test_widgets_gui test_widgets_smoke test_widgets_desktop)
   add_dependencies(${t} lbplugin_ground_z_threshold lbplugin_ground_plane_ransac)
 endforeach()
 add_dependencies(test_widgets_smoke lidarbench)
+# The README's GUI screenshots (packaging/screenshots.sh runs it under Xvfb); not a test.
+add_executable(lb_screenshots screenshots.cpp)
+target_link_libraries(lb_screenshots PRIVATE lidarbench_widgets Qt6::Test lb_warnings)
+set_target_properties(lb_screenshots PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+add_dependencies(lb_screenshots lbplugin_idler_density)

@@ -50,6 +50,29 @@ class TestWidgetsSmoke : public QObject {
     QVERIFY2(r.err.contains(QLatin1String("first frame rendered")), qPrintable(r.err));
   }
 
+  // The default start prints nothing but errors (no VTK warnings, no per-frame noise): watched for a few
+  // seconds of streaming, then closed.
+  void defaultStartIsQuiet() {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    QTemporaryDir config, runtime;  // a runtime directory, so Qt has nothing to say about it either
+    env.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
+    env.insert(QStringLiteral("XDG_RUNTIME_DIR"), runtime.path());
+    p.setProcessEnvironment(env);
+    p.start(QString::fromStdString(test::binaryDir() + "/bin/lidarbench"), QStringList{});
+    QVERIFY(p.waitForStarted(10000));
+    QTest::qWait(10000);
+    QVERIFY2(p.state() == QProcess::Running, qPrintable(QString::fromUtf8(p.readAllStandardError())));
+    p.terminate();
+    if (!p.waitForFinished(20000)) {
+      p.kill();
+      p.waitForFinished();
+    }
+    const QString err =
+        QString::fromUtf8(p.readAllStandardError()) + QString::fromUtf8(p.readAllStandardOutput());
+    QVERIFY2(err.trimmed().isEmpty(), qPrintable(err.left(2000)));
+  }
+
   void defaultStartReachesAFrame() {
     const Run r = runGui({});
     QVERIFY2(r.normalExit && r.exitCode == 0, qPrintable(r.err));

@@ -6,7 +6,8 @@ set(LB_RENDER_VTK VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::Comm
     VTK::RenderingAnnotation VTK::InteractionStyle VTK::FiltersSources VTK::IOImage VTK::ImagingCore
     VTK::ChartsCore VTK::RenderingContext2D VTK::RenderingContextOpenGL2)
 
-add_library(lidarbench_render STATIC point_colors.cpp scene.cpp image.cpp charts.cpp point_colors.h scene.h image.h
+add_library(lidarbench_render STATIC point_colors.cpp scene.cpp image.cpp charts.cpp view_aids.cpp point_colors.h scene.h image.h
+            view_aids.h eval_plots.cpp eval_plots.h
             charts.h)
 target_include_directories(lidarbench_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(lidarbench_render PUBLIC lidarbench_core PRIVATE ${LB_RENDER_VTK} lb_warnings)

@@ -6,6 +6,7 @@
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
 #include <vtkDoubleArray.h>
+#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkPlot.h>
 #include <vtkPlotBox.h>
@@ -19,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace lb::render {
 
@@ -51,6 +53,19 @@ struct Chart::Impl {
   size_t size = 0;
   std::array<size_t, 3> objectCounts{0, 0, 0};
   size_t regionSegments = 0;
+  std::string description;
+  double extent = 10;           // object map: half the shorter axis span, metres
+  double plotW = 4, plotH = 3;  // plot area estimate (pixels) for the equal aspect
+
+  // Both axes centred on the sensor with the same metres per pixel.
+  void applyObjectMapRanges() {
+    const double e = extent > 0 ? extent : 10;
+    const double ex = plotW >= plotH ? e * plotW / plotH : e, ey = plotH > plotW ? e * plotH / plotW : e;
+    xy->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    xy->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+    xy->GetAxis(vtkAxis::BOTTOM)->SetRange(-ex, ex);
+    xy->GetAxis(vtkAxis::LEFT)->SetRange(-ey, ey);
+  }
 
   explicit Impl(Kind k) : kind(k) {
     renderer->SetBackground(1.0, 1.0, 1.0);
@@ -87,6 +102,40 @@ size_t Chart::regionSegments() const {
   return d_->regionSegments;
 }
 
+std::array<double, 2> Chart::objectMapSpans() const {
+  vtkAxis* x = d_->xy->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* y = d_->xy->GetAxis(vtkAxis::LEFT);
+  return {x->GetMaximum() - x->GetMinimum(), y->GetMaximum() - y->GetMinimum()};
+}
+
+const std::string& Chart::description() const {
+  return d_->description;
+}
+
+void Chart::setViewport(int width, int height) {
+  if (width <= 0 || height <= 0) return;
+  if (d_->kind != Kind::ObjectMap) return;
+  // Before VTK lays the chart out: the plot area is the viewport less the axes, title and legend.
+  d_->plotW = std::max(40, width - 90);
+  d_->plotH = std::max(40, height - 110);
+  d_->applyObjectMapRanges();
+}
+
+bool Chart::equalizeAspect() {
+  if (d_->kind != Kind::ObjectMap) return false;
+  float* x1 = d_->xy->GetAxis(vtkAxis::BOTTOM)->GetPoint1();
+  float* x2 = d_->xy->GetAxis(vtkAxis::BOTTOM)->GetPoint2();
+  float* y1 = d_->xy->GetAxis(vtkAxis::LEFT)->GetPoint1();
+  float* y2 = d_->xy->GetAxis(vtkAxis::LEFT)->GetPoint2();
+  const double w = std::abs(x2[0] - x1[0]), h = std::abs(y2[1] - y1[1]);
+  if (w < 10 || h < 10) return false;
+  const bool changed = std::abs(w / h - d_->plotW / d_->plotH) > 0.01 * (d_->plotW / d_->plotH);
+  d_->plotW = w;
+  d_->plotH = h;
+  if (changed) d_->applyObjectMapRanges();
+  return changed;
+}
+
 void Chart::setStageTimes(const std::vector<BoxSeries>& stages, const std::string& title,
                           const std::string& yTitle) {
   vtkChartBox* chart = d_->box;
@@ -105,6 +154,12 @@ void Chart::setStageTimes(const std::vector<BoxSeries>& stages, const std::strin
   chart->GetPlot(0)->SetInputData(table);
   chart->GetPlot(0)->SetLabels(labels);
   if (auto* plot = vtkPlotBox::SafeDownCast(chart->GetPlot(0))) {
+    // A table sized for these stages: VTK's default one keeps the size of the first (empty) plot and
+    // warns "Index N is greater than the number of colors" on every paint.
+    vtkNew<vtkLookupTable> lut;
+    lut->SetNumberOfTableValues(static_cast<vtkIdType>(std::max<size_t>(stages.size(), 1)));
+    lut->Build();
+    plot->SetLookupTable(lut);
     for (size_t i = 0; i < stages.size(); ++i) {
       const unsigned char* c = kPalette[i % std::size(kPalette)];
       double rgb[3] = {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0};
@@ -114,6 +169,14 @@ void Chart::setStageTimes(const std::vector<BoxSeries>& stages, const std::strin
   chart->SetColumnVisibilityAll(true);
   chart->SetTitle(title);
   chart->GetYAxis()->SetTitle(yTitle);
+  d_->description = title;
+  for (const BoxSeries& st : stages) {
+    const std::array<double, 5> f = fiveNumbers(st.values);
+    char line[200];
+    std::snprintf(line, sizeof line, "\n%s: min %.2f, median %.2f, max %.2f %s (quartiles %.2f-%.2f)",
+                  st.label.c_str(), f[0], f[2], f[4], yTitle.c_str(), f[1], f[3]);
+    d_->description += line;
+  }
   chart->Update();
   d_->size = stages.size();
 }
@@ -164,6 +227,7 @@ void Chart::setFrameCounts(const std::vector<FrameCounts>& frames, const std::st
   }
   bottom->SetTitle(xTitle);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle("");
+  d_->description = title + "\n" + names[0] + ", " + names[1] + ", " + names[2] + " / " + xTitle;
   d_->size = frames.size();
 }
 
@@ -223,13 +287,15 @@ void Chart::setObjectMap(const ObjectMapData& map, const ObjectMapTexts& texts) 
     points->SetMarkerSize(14);
   }
   chart->SetTitle(texts.title);
-  const double e = map.extent > 0 ? map.extent : 10;
-  for (int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
-    chart->GetAxis(axis)->SetBehavior(vtkAxis::FIXED);
-    chart->GetAxis(axis)->SetRange(-e, e);
-  }
+  d_->extent = map.extent > 0 ? map.extent : 10;
+  d_->applyObjectMapRanges();
   chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(texts.xTitle);
   chart->GetAxis(vtkAxis::LEFT)->SetTitle(texts.yTitle);
+  d_->description = texts.title + "\n" + texts.xTitle + " / " + texts.yTitle + "\n" + texts.series[0] + " " +
+                    std::to_string(map.tp.size()) + ", " + texts.series[1] + " " +
+                    std::to_string(map.fn.size()) + ", " + texts.series[2] + " " +
+                    std::to_string(map.fp.size());
+  if (!texts.region.empty()) d_->description += "\n" + texts.region;
   d_->objectCounts = {map.tp.size(), map.fn.size(), map.fp.size()};
   d_->regionSegments = map.region.size();
   d_->size = map.tp.size() + map.fn.size() + map.fp.size();

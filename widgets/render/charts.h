@@ -54,6 +54,15 @@ class Chart {
   void setFrameCounts(const std::vector<FrameCounts>& frames, const std::string& title,
                       const std::array<std::string, 3>& seriesNames, const std::string& xTitle);
   void setObjectMap(const ObjectMapData& map, const ObjectMapTexts& texts);
+  // The pixel size the chart is drawn at: the object map keeps equal metres per pixel on both axes.
+  void setViewport(int width, int height);
+  // Object map: after a render, corrects the axis ranges to the plot area VTK laid out; true when they
+  // changed (render again).
+  bool equalizeAspect();
+  // Object map: the metres spanned by the x and y axes.
+  std::array<double, 2> objectMapSpans() const;
+  // The plot in words (title, axes, and for the box plot each stage's five numbers): tooltips, reports.
+  const std::string& description() const;
   // Number of series (stages), frames or objects plotted.
   size_t size() const;
   // Object map: points in the TP, FN and FP series, and segments of the region outline.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lidarbench/error.h"
+#include "render/charts.h"
 #include "render/scene.h"
 
 namespace lb::render {
@@ -95,14 +96,21 @@ int OffscreenRenderer::height() const {
 }
 
 Image OffscreenRenderer::render(Scene& scene) {
+  scene.renderer()->ResetCameraClippingRange();
+  return renderWith(scene.renderer());
+}
+
+Image OffscreenRenderer::render(Chart& chart) {
+  return renderWith(chart.renderer());
+}
+
+Image OffscreenRenderer::renderWith(vtkRenderer* r) {
   d_->makeCurrent();
-  vtkRenderer* r = scene.renderer();
   if (d_->attached != r) {
     if (d_->attached) d_->window->RemoveRenderer(d_->attached);
     d_->window->AddRenderer(r);
     d_->attached = r;
   }
-  r->ResetCameraClippingRange();
   d_->window->Render();
   glFinish();
   Image img;

@@ -7,8 +7,11 @@
 
 #include "render/image.h"
 
+class vtkRenderer;
+
 namespace lb::render {
 
+class Chart;
 class Scene;
 
 class OffscreenRenderer {
@@ -20,10 +23,13 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   Image render(Scene& scene);
+  // The same evaluation charts the GUI's Plots dock draws (eval --plots).
+  Image render(Chart& chart);
   int width() const;
   int height() const;
 
  private:
+  Image renderWith(vtkRenderer* renderer);
   struct Impl;
   std::unique_ptr<Impl> d_;
 };

@@ -183,10 +183,10 @@ Legend computeColors(ColorMode mode, const ColorInputs& in, std::vector<uint8_t>
   switch (mode) {
     case ColorMode::Class: {
       if (haveTruth)
-        return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Class"),
+        return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Labels: class (ground truth)"),
                            [&](size_t i) { return labelClass(in.truth[i]); });
       if (haveFileLabels)
-        return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Class"),
+        return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Labels: class (from the file)"),
                            [&](size_t i) { return labelClass(f.labels[i]); });
       Legend l = categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Class (no labels)"),
                              [](size_t) { return uint16_t(kUnlabeled); });
@@ -194,7 +194,7 @@ Legend computeColors(ColorMode mode, const ColorInputs& in, std::vector<uint8_t>
     }
     case ColorMode::Prediction: {
       if (havePrediction)
-        return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Prediction"),
+        return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Algorithm output: predicted class"),
                            [&](size_t i) { return in.predicted[i]; });
       return categorical(in, rgb, QT_TRANSLATE_NOOP("lb::render", "Prediction (none)"),
                          [](size_t) { return uint16_t(kUnlabeled); });
@@ -236,7 +236,7 @@ Legend computeColors(ColorMode mode, const ColorInputs& in, std::vector<uint8_t>
     }
     case ColorMode::Errors: {
       Legend legend;
-      legend.title = QT_TRANSLATE_NOOP("lb::render", "Errors");
+      legend.title = QT_TRANSLATE_NOOP("lb::render", "Errors: algorithm output vs labels");
       if (!haveTruth && !haveFileLabels) legend.title = QT_TRANSLATE_NOOP("lb::render", "Errors (no labels)");
       if (!havePrediction) legend.title = QT_TRANSLATE_NOOP("lb::render", "Errors (no prediction)");
       std::vector<uint16_t> scored = in.errorClasses;

@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -33,6 +34,7 @@
 #include <limits>
 
 #include "lidarbench/eval/object_matcher.h"
+#include "render/view_aids.h"
 
 namespace lb::render {
 
@@ -164,7 +166,22 @@ struct Scene::Impl {
   vtkNew<vtkScalarBarActor> scalarBar;
   vtkNew<vtkLookupTable> ramp;
   vtkNew<vtkTextActor> title;
+  vtkNew<vtkTextActor> legendTitle;  // what the colours mean ("Labels: class (ground truth)")
+  vtkNew<vtkCallbackCommand> beforeRender;
+  std::optional<uint32_t> highlighted;  // a labeled object's id, drawn bright with its caption
+  bool autoBackground = false;
+  size_t captionsUsed = 0;
   std::array<double, 6> gridBounds{0, -1, 0, -1, 0, -1};
+
+  static void onBeforeRender(vtkObject*, unsigned long, void* self, void*) {
+    auto* d = static_cast<Impl*>(self);
+    std::vector<vtkBillboardTextActor3D*> shown;
+    for (size_t i = 0; i < d->captionsUsed; ++i) {
+      d->captions[i]->SetVisibility(true);  // decided again for this camera
+      shown.push_back(d->captions[i]);
+    }
+    detail::declutterCaptions(d->renderer, shown, d->pixelRatio);
+  }
 
   Impl() {
     renderer->SetBackground(0.08, 0.09, 0.11);
@@ -206,6 +223,14 @@ struct Scene::Impl {
     legendBox->SetBackgroundColor(0.0, 0.0, 0.0);
     legendBox->SetBackgroundOpacity(0.5);
     renderer->AddViewProp(legendBox);
+    legendTitle->GetTextProperty()->SetFontSize(14);
+    legendTitle->GetTextProperty()->BoldOn();
+    legendTitle->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+    legendTitle->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    renderer->AddViewProp(legendTitle);
+    beforeRender->SetCallback(&Impl::onBeforeRender);
+    beforeRender->SetClientData(this);
+    renderer->AddObserver(vtkCommand::StartEvent, beforeRender);
 
     ramp->SetNumberOfTableValues(64);
     for (int i = 0; i < 64; ++i) {
@@ -349,6 +374,9 @@ struct Scene::Impl {
     const bool show = on(Layer::Legend) && data.frame && !data.frame->empty();
     scalarBar->SetVisibility(show && legend.continuous);
     legendBox->SetVisibility(show && !legend.continuous && !legend.entries.empty());
+    legendTitle->SetVisibility(show && !legend.continuous && !legend.entries.empty());
+    legendTitle->SetInput(trs(legend.title).c_str());
+    if (autoBackground) applyBackground(detail::readableBackground(legend));
     if (legend.continuous) {
       ramp->SetRange(legend.min, legend.max);
       scalarBar->SetTitle(trs(legend.title).c_str());
@@ -381,7 +409,19 @@ struct Scene::Impl {
       const std::string text = trs(entries[i].label) + "  " + std::to_string(entries[i].count);
       legendBox->SetEntry(static_cast<int>(i), square, text.c_str(), noColor);
     }
-    legendBox->SetPosition2(0.19, std::min(0.02 + 0.03 * static_cast<double>(entries.size()), 0.45));
+    const double height = std::min(0.02 + 0.03 * static_cast<double>(entries.size()), 0.45);
+    legendBox->SetPosition2(0.19, height);
+    legendTitle->GetPositionCoordinate()->SetValue(0.80, 0.035 + height);
+  }
+
+  void applyBackground(const std::array<double, 3>& bg) {
+    renderer->SetBackground(bg[0], bg[1], bg[2]);
+    const double text = detail::isLight(bg) ? 0.08 : 0.95;
+    for (vtkTextProperty* p :
+         {legendBox->GetEntryTextProperty(), legendTitle->GetTextProperty(), title->GetTextProperty(),
+          scalarBar->GetLabelTextProperty(), scalarBar->GetTitleTextProperty()})
+      p->SetColor(text, text, text);
+    legendBox->SetBackgroundColor(1 - text, 1 - text, 1 - text);
   }
 
   static void addBox(ColoredGeometry& g, const Object& o, Rgb color) {
@@ -428,6 +468,10 @@ struct Scene::Impl {
       for (size_t i : m.wrong) detectionColor[i] = outcomeColor(PointOutcome::FalsePositive);
       for (size_t i : m.missed) truthColor[i] = outcomeColor(PointOutcome::FalseNegative);
     }
+    if (highlighted && data.truth && on(Layer::TruthBoxes))
+      for (const Object& o : data.truth->objects)
+        if (o.id == *highlighted)
+          caption(o, classes.nameOf(o.classId) + " #" + std::to_string(o.id), {255, 215, 0});
     if (data.result && on(Layer::Boxes)) {
       for (size_t k = 0; k < data.result->objects.size(); ++k) {
         const Object& o = data.result->objects[k];
@@ -439,10 +483,17 @@ struct Scene::Impl {
       }
     }
     if (data.truth && on(Layer::TruthBoxes)) {
-      for (size_t k = 0; k < data.truth->objects.size(); ++k)
-        addBox(truthBoxes, data.truth->objects[k], truthColor.empty() ? Rgb{230, 230, 230} : truthColor[k]);
+      for (size_t k = 0; k < data.truth->objects.size(); ++k) {
+        const Object& o = data.truth->objects[k];
+        if (highlighted && o.id == *highlighted) {
+          addBox(boxes, o, Rgb{255, 215, 0});  // opaque and bright: the selected labeled object
+          continue;
+        }
+        addBox(truthBoxes, o, truthColor.empty() ? Rgb{230, 230, 230} : truthColor[k]);
+      }
     }
     for (size_t i = captionCount; i < captions.size(); ++i) captions[i]->SetVisibility(false);
+    captionsUsed = captionCount;
     boxes.commit();
     truthBoxes.commit();
   }
@@ -768,7 +819,48 @@ void Scene::setClassTable(const ClassTable& classes) {
 }
 
 void Scene::setBackground(double r, double g, double b) {
-  d_->renderer->SetBackground(r, g, b);
+  d_->autoBackground = false;
+  d_->applyBackground({r, g, b});
+}
+
+void Scene::setAutoBackground(bool on) {
+  d_->autoBackground = on;
+  d_->updateLegend();
+}
+
+std::array<double, 3> Scene::background() const {
+  std::array<double, 3> bg{};
+  d_->renderer->GetBackground(bg.data());
+  return bg;
+}
+
+void Scene::setHighlightedObject(std::optional<uint32_t> id) {
+  if (id == d_->highlighted) return;
+  d_->highlighted = id;
+  d_->updateBoxes();
+}
+
+std::optional<uint32_t> Scene::highlightedObject() const {
+  return d_->highlighted;
+}
+
+std::string Scene::legendTitle() const {
+  return d_->legendTitle->GetVisibility() ? std::string(d_->legendTitle->GetInput()) : std::string();
+}
+
+size_t Scene::visibleCaptionCount() const {
+  size_t n = 0;
+  for (const auto& c : d_->captions) n += c->GetVisibility() ? 1 : 0;
+  return n;
+}
+
+void Scene::frameData(ViewPreset view, double aspect) {
+  setView(view);
+  if (!d_->data.frame || d_->data.frame->empty()) return;
+  const std::array<double, 6> b = detail::robustBounds(
+      *d_->data.frame, d_->subsetActive ? std::span<const uint32_t>(d_->shown) : std::span<const uint32_t>{});
+  detail::fitCameraToBox(d_->renderer->GetActiveCamera(), b, aspect);
+  d_->renderer->ResetCameraClippingRange(d_->cloud->GetBounds());
 }
 
 void Scene::setView(ViewPreset view) {

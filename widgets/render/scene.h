@@ -79,11 +79,25 @@ class Scene {
   void setSensorPose(std::optional<Pose> pose);  // drawn as axes; the frame's own origin when unset
   void setTitle(const std::string& text);        // corner text (frame, source, plugin)
   void setClassTable(const ClassTable& classes);
-  void setBackground(double r, double g, double b);
+  void setBackground(double r, double g, double b);  // turns the automatic background off
+  // Automatic background: dark or light, whichever the class colours on screen read best on (the
+  // legend and title text follow). Off by default (the offscreen renders keep a fixed background).
+  void setAutoBackground(bool on);
+  std::array<double, 3> background() const;
+  // A labeled object (by id) drawn bright with its caption: the object selected in the GUI.
+  void setHighlightedObject(std::optional<uint32_t> id);
+  std::optional<uint32_t> highlightedObject() const;
+  // The legend's title as drawn (what the colours mean), "" when the legend is hidden.
+  std::string legendTitle() const;
+  // Captions left visible after the last render hid the overlapping ones.
+  size_t visibleCaptionCount() const;
 
   // Camera. Views fit the frame's bounds (or a unit box when empty).
   void setView(ViewPreset view);
   void resetCamera();
+  // The view preset aimed at the bulk of the points (stray points ignored) so it fills a viewport
+  // of `aspect` (width / height): what a newly opened source is framed with.
+  void frameData(ViewPreset view, double aspect);
   void focusOn(const Vec3f& point);  // keeps the distance, moves the focal point
   CameraSnapshot camera(int width, int height) const;
   CameraState cameraState() const;

@@ -37,7 +37,9 @@ QString installTranslations(QCoreApplication& app, const QString& language) {
   installed().clear();
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
   auto ours = std::make_unique<QTranslator>();
-  if (locale.language() == QLocale::English || language == QLatin1String("en")) {
+  // The C/POSIX locale (no LANG, as in containers and Xvfb sessions) reads English too.
+  if (locale.language() == QLocale::English || locale.language() == QLocale::C ||
+      language == QLatin1String("en")) {
     // English is the source language; its file only holds the plural forms ("1 point", "2 points").
     if (ours->load(QStringLiteral("lidarbench_en"), translationsDir())) {
       app.installTranslator(ours.get());

@@ -160,6 +160,31 @@ std::string objectMetricsTable(const ObjectMetrics& m, const ClassTable& classes
   return formatTextTable(objectRows(m, classes));
 }
 
+namespace {
+// "classes": "predicted" (the plugin's declared classes) or "all", and the class names scored.
+void writeScoredClassesJson(JsonWriter& w, const Evaluator& ev, const ClassTable& classes) {
+  const std::vector<uint16_t>& scored = ev.options().scoredClasses;
+  w.field("classes", std::string(scored.empty() ? "all" : "predicted"));
+  w.key("scored_classes");
+  if (scored.empty()) {
+    w.null();
+    return;
+  }
+  w.beginArray();
+  for (uint16_t c : scored) w.value(classes.nameOf(c));
+  w.endArray();
+}
+
+std::string scoredClassesText(const Evaluator& ev, const ClassTable& classes) {
+  const std::vector<uint16_t>& scored = ev.options().scoredClasses;
+  if (scored.empty()) return trs(QCoreApplication::translate("lb::EvalReport", "all classes"));
+  std::string names;
+  for (uint16_t c : scored) names += (names.empty() ? "`" : ", `") + classes.nameOf(c) + "`";
+  return names + " " +
+         trs(QCoreApplication::translate("lb::EvalReport", "(the classes the plugin predicts)"));
+}
+}  // namespace
+
 std::string evalJson(const EvalReportInput& in) {
   const Evaluator& ev = in.evaluator;
   JsonWriter w;
@@ -173,6 +198,7 @@ std::string evalJson(const EvalReportInput& in) {
   for (const RoiSpec& s : ev.options().roi.specs()) w.value(s.text);
   w.endArray();
   w.field("match_radius", ev.options().matchRadius);
+  writeScoredClassesJson(w, ev, in.classes);
   w.key("points").beginObject().key("per_class").beginObject();
   for (const auto& [c, k] : ev.points().perClass()) {
     w.key(in.classes.nameOf(c)).beginObject();
@@ -263,6 +289,8 @@ std::string evalMarkdown(const EvalReportInput& in) {
            formatDouble(s.pose.y) + "," + formatDouble(s.pose.z) + "," + formatDouble(s.pose.roll) + "," +
            formatDouble(s.pose.pitch) + "," + formatDouble(s.pose.yaw) + "\n";
   }
+  out += "- " + trs(QCoreApplication::translate("lb::EvalReport", "Classes scored")) + ": " +
+         scoredClassesText(ev, in.classes) + "\n";
   JsonWriter params(0);
   writeParametersJson(params, ev.plugin(), in.parameters);
   out += "- " + trs(QCoreApplication::translate("lb::EvalReport", "Parameters")) + ": `" + params.str() +
@@ -287,6 +315,10 @@ std::string evalMarkdown(const EvalReportInput& in) {
   if (!ev.timing().pointCounts().empty())
     out += "## " + trs(QCoreApplication::translate("lb::EvalReport", "Points after each stage")) + "\n\n" +
            formatMarkdownTable(countRows(ev.timing())) + "\n";
+  if (!in.plots.empty()) {
+    out += "## " + trs(QCoreApplication::translate("lb::EvalReport", "Plots")) + "\n\n";
+    for (const std::string& png : in.plots) out += "![" + png + "](" + png + ")\n\n";
+  }
   return out;
 }
 

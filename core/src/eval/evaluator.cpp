@@ -1,6 +1,7 @@
 #include "lidarbench/eval/evaluator.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 
 #include "lidarbench/error.h"
 
@@ -28,16 +29,24 @@ FrameEvaluation evaluateFrame(const Frame& frame, const Result& result, const Fr
     e.pointsInRoi = 0;
     for (uint8_t m : mask) e.pointsInRoi += m;
   }
+  const std::vector<uint16_t>& scored = options.scoredClasses;
+  const auto isScored = [&scored](uint16_t c) {
+    return scored.empty() || std::find(scored.begin(), scored.end(), c) != scored.end();
+  };
   if (result.pointClass && !truth.points.empty()) {
     e.pointsScored = true;
     e.points.add(*result.pointClass, truth.points, mask);
     for (const auto& [c, k] : e.points.perClass())
       if (k.tp + k.fp > 0) e.predictedPoints[c] = k.tp + k.fp;
+    if (!scored.empty()) e.points.keepOnly(scored);
   }
   const RegionOfInterest& roi = options.roi;
   const Vec3d origin = frame.origin;
   std::function<bool(const Object&)> inRoi;
-  if (!roi.everything()) inRoi = [&roi, origin](const Object& o) { return roi.containsObject(o, origin); };
+  if (!roi.everything() || !scored.empty())
+    inRoi = [&roi, origin, isScored](const Object& o) {
+      return isScored(o.classId) && (roi.everything() || roi.containsObject(o, origin));
+    };
   e.match = matchObjects(truth.objects, result.objects, options.matchRadius, inRoi);
   e.objects.add(e.match, truth.objects, result.objects);
   const auto absolute = [origin](const Object& o) {
@@ -46,6 +55,20 @@ FrameEvaluation evaluateFrame(const Frame& frame, const Result& result, const Fr
   for (const Object& o : truth.objects) e.truthCentroids.push_back(absolute(o));
   for (const Object& o : result.objects) e.detectionCentroids.push_back(absolute(o));
   return e;
+}
+
+std::vector<uint16_t> predictedClassIds(const PluginInfo& plugin, const ClassTable& classes) {
+  std::vector<uint16_t> ids;
+  for (const std::string& name : plugin.predicts) {
+    const ClassInfo* c = classes.findByName(name);
+    if (!c)
+      throw Error(
+          QCoreApplication::translate("lb::Eval", "%1: predicts class '%2', which the class table lacks")
+              .arg(QString::fromStdString(plugin.id), QString::fromStdString(name))
+              .toStdString());
+    ids.push_back(c->id);
+  }
+  return ids;
 }
 
 Evaluator::Evaluator(PluginInfo plugin, EvalOptions options)

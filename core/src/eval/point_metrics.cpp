@@ -1,5 +1,7 @@
 #include "lidarbench/eval/point_metrics.h"
 
+#include <algorithm>
+
 #include <QCoreApplication>
 #include <array>
 
@@ -77,6 +79,12 @@ void PointMetrics::add(std::span<const uint16_t> predicted, std::span<const uint
 
 void PointMetrics::merge(const PointMetrics& other) {
   for (const auto& [c, k] : other.classes_) classes_[c] += k;
+}
+
+void PointMetrics::keepOnly(const std::vector<uint16_t>& classes) {
+  std::erase_if(classes_, [&](const auto& entry) {
+    return std::find(classes.begin(), classes.end(), entry.first) == classes.end();
+  });
 }
 
 ClassCounts PointMetrics::of(uint16_t classId) const {

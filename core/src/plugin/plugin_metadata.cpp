@@ -44,6 +44,42 @@ ParameterValue jsonToValue(const QJsonValue& v, ParameterSpec::Type type, const 
                   .toStdString());
 }
 
+// "scale" ("linear" | "log", numeric only; log needs max > 0) and "symbol" (any string).
+void parseDisplayHints(const QJsonObject& o, ParameterSpec& s, const QString& where) {
+  const QString scale = o.value(QLatin1String("scale")).toString(QStringLiteral("linear"));
+  const bool numeric = s.type == ParameterSpec::Type::Double || s.type == ParameterSpec::Type::Int;
+  if (scale == QLatin1String("log") && numeric && s.max > 0 && s.max > s.min)
+    s.scale = ParameterSpec::Scale::Log;
+  else if (scale != QLatin1String("linear"))
+    throw Error(QCoreApplication::translate("lb::PluginMetadata",
+                                            "%1: 'scale' must be \"linear\" or \"log\" (log: a numeric "
+                                            "parameter with max > 0)")
+                    .arg(where)
+                    .toStdString());
+  s.symbol = o.value(QLatin1String("symbol")).toString().toStdString();
+}
+
+// "predicts": the class names the plugin outputs, e.g. ["idler_support"]; optional.
+std::vector<std::string> parsePredicts(const QJsonObject& o, const QString& where) {
+  std::vector<std::string> names;
+  const QJsonValue v = o.value(QLatin1String("predicts"));
+  if (v.isUndefined()) return names;
+  if (!v.isArray())
+    throw Error(QCoreApplication::translate("lb::PluginMetadata",
+                                            "%1: metadata key 'predicts' must be a list of class names")
+                    .arg(where)
+                    .toStdString());
+  for (const QJsonValue& c : v.toArray()) {
+    if (!c.isString() || c.toString().isEmpty())
+      throw Error(QCoreApplication::translate("lb::PluginMetadata",
+                                              "%1: metadata key 'predicts' must be a list of class names")
+                      .arg(where)
+                      .toStdString());
+    names.push_back(c.toString().toStdString());
+  }
+  return names;
+}
+
 ParameterSpec parseSpec(const QJsonObject& o, const QString& origin) {
   ParameterSpec s;
   s.key = requireString(o, "key", origin);
@@ -87,6 +123,7 @@ ParameterSpec parseSpec(const QJsonObject& o, const QString& origin) {
   s.unit = o.value(QLatin1String("unit")).toString().toStdString();
   s.description = o.value(QLatin1String("description")).toString().toStdString();
   s.group = o.value(QLatin1String("group")).toString().toStdString();
+  parseDisplayHints(o, s, where);
   ParameterSchema one({s});
   try {
     one.validate(s.key, s.defaultValue);
@@ -126,6 +163,7 @@ PluginInfo parseObject(const QJsonObject& o, const std::string& origin) {
                         .toStdString());
   }
   info.schema = ParameterSchema(std::move(specs));
+  info.predicts = parsePredicts(o, w);
   return info;
 }
 
@@ -191,9 +229,16 @@ std::string pluginInfoJson(const PluginInfo& info, int indent) {
       w.endArray();
     }
     w.field("description", s.description).field("group", s.group);
+    if (s.scale == ParameterSpec::Scale::Log) w.field("scale", std::string("log"));
+    if (!s.symbol.empty()) w.field("symbol", s.symbol);
     w.endObject();
   }
   w.endArray();
+  if (!info.predicts.empty()) {
+    w.key("predicts").beginArray();
+    for (const std::string& c : info.predicts) w.value(c);
+    w.endArray();
+  }
   w.endObject();
   return w.str();
 }

@@ -90,6 +90,10 @@ class PointLabelsEdit : public LabelEdit {
   bool isNoOp() const override { return applied_ && changed_.empty(); }
   // Points this edit changed (after the first apply), in application order.
   const std::vector<uint32_t>& changedPoints() const { return changed_; }
+  // The one packed label every point takes, when the edit assigns a single value (brush, eraser, …).
+  std::optional<uint32_t> uniformLabel() const {
+    return isUniform_ ? std::optional<uint32_t>(uniform_) : std::nullopt;
+  }
 
  private:
   std::vector<uint32_t> indices_, requested_;  // the request, dropped after the first apply
@@ -115,6 +119,8 @@ class ObjectEdit : public LabelEdit {
   int mergeKey() const override { return mergeKey_; }
   bool mergeWith(LabelEdit& next) override;
   bool isNoOp() const override { return before_ && after_ && *before_ == *after_; }
+  const std::optional<Object>& before() const { return before_; }  // nullopt: the edit creates
+  const std::optional<Object>& after() const { return after_; }    // nullopt: the edit deletes
 
  private:
   ObjectEdit(std::optional<Object> before, std::optional<Object> after, int mergeKey);

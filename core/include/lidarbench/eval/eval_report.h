@@ -17,6 +17,8 @@ struct EvalReportInput {
   const ParameterValues& parameters;
   const ClassTable& classes;
   std::string source;  // the SOURCE as given
+  // PNG files the Markdown report embeds (paths relative to the report), e.g. from `eval --plots DIR`.
+  std::vector<std::string> plots = {};
 };
 
 // {algorithm, version, parameters, source, frames, roi, match_radius, points: {per_class}, objects:

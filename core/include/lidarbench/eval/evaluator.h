@@ -20,7 +20,15 @@ namespace lb {
 struct EvalOptions {
   double matchRadius = kDefaultMatchRadius;
   RegionOfInterest roi;  // default: everything
+  // Classes scored at point and object level; empty = every class. By default the CLI and the GUI score
+  // the classes the plugin declares it predicts (PluginInfo::predicts), so objects of classes it never
+  // outputs (belts, structures) are not counted as missed.
+  std::vector<uint16_t> scoredClasses;
 };
+
+// The ids of the classes `plugin` declares it predicts (empty when it declares none). Throws lb::Error
+// naming the plugin when a declared name is not in `classes`.
+std::vector<uint16_t> predictedClassIds(const PluginInfo& plugin, const ClassTable& classes);
 
 struct FrameEvaluation {
   int64_t frame = 0;

@@ -30,6 +30,8 @@ class PointMetrics {
            std::span<const uint8_t> inRoi = {});
   void merge(const PointMetrics& other);
   void reset() { classes_.clear(); }
+  // Drops every class not in `classes` (evaluation restricted to the classes a plugin predicts).
+  void keepOnly(const std::vector<uint16_t>& classes);
 
   // Classes with at least one TP, FP or FN, by id (class 0 never appears).
   const std::map<uint16_t, ClassCounts>& perClass() const { return classes_; }

@@ -27,6 +27,9 @@ struct PluginInfo {
   int api = 0;
   std::vector<StageInfo> stages;
   ParameterSchema schema;
+  // Class names the plugin predicts (metadata key "predicts"); empty = not declared. Evaluation scores
+  // only these classes by default, so classes the plugin never outputs do not dilute its scores.
+  std::vector<std::string> predicts;
   std::string path;  // file it was loaded from ("" for plugins built into the executable)
 };
 

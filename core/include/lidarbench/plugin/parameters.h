@@ -22,6 +22,11 @@ struct ParameterSpec {
   std::vector<std::string> choices;   // Choice only
   std::string description;
   std::string group;
+  // Display hints (optional schema keys): "scale": "log" for thresholds spanning decades (the GUI's
+  // slider then moves geometrically), "symbol": the name in the source paper (e.g. "b_th").
+  enum class Scale { Linear, Log };
+  Scale scale = Scale::Linear;
+  std::string symbol;
 };
 
 std::string typeName(ParameterSpec::Type t);  // "double" | "int" | "bool" | "choice"
