@@ -25,6 +25,8 @@ std::vector<std::string> writeEvalPlots(const std::string& dir, const Evaluator&
   render::Chart* charts[] = {&stageTimes, &frameCounts, &objectMap};
   for (size_t i = 0; i < names.size(); ++i) {
     charts[i]->setViewport(kWidth, kHeight);
+    renderer.render(*charts[i]);  // the first render lays the chart out for this size
+    if (charts[i]->equalizeAspect()) renderer.render(*charts[i]);
     render::writePng(out.path() + "/" + names[i], renderer.render(*charts[i]));
   }
   out.commit();

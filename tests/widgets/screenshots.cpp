@@ -49,8 +49,9 @@ void raiseDock(MainWindow& w, const char* name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  QTemporaryDir config;
+  QTemporaryDir config, data;
   qputenv("XDG_CONFIG_HOME", config.path().toUtf8());  // the default start, not the user's settings
+  qputenv("XDG_DATA_HOME", data.path().toUtf8());      // nor the user's recovery store
   QSurfaceFormat::setDefaultFormat(PointCloudView::requiredFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("LidarBenchScreenshots"));
@@ -65,6 +66,7 @@ int main(int argc, char** argv) {
 
   MainWindow w;
   w.labelController()->setClosePrompt([](size_t) { return LabelController::CloseChoice::Keep; });
+  w.labelController()->setRecoveryPrompt([](const auto&) { return LabelController::RecoveryChoice::Discard; });
   w.resize(1600, 960);
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return 1;

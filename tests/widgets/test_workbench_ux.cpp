@@ -540,6 +540,19 @@ class TestWorkbenchUx : public QObject {
     QVERIFY(scene.background()[0] > 0.5);          // light
     scene.setData({frame, labelsOf(4), nullptr});  // power_line, gold
     QVERIFY(scene.background()[0] < 0.5);          // dark
+    // The conveyor: light grey walls and a near-black belt. No background suits both, so on the dark one
+    // the belt is drawn brightened (the legend shows the colour drawn).
+    auto mixed = labelsOf(7);
+    for (size_t i = 0; i < mixed->points.size(); i += 3) mixed->points[i] = packLabel(3, 0);
+    scene.setData({frame, mixed, nullptr});
+    QVERIFY(scene.background()[0] < 0.5);
+    bool beltSeen = false;
+    for (const render::LegendEntry& e : scene.legend().entries) {
+      if (e.label != "belt") continue;
+      beltSeen = true;
+      QVERIFY2(0.299 * e.color.r + 0.587 * e.color.g + 0.114 * e.color.b >= 80, "belt still near-black");
+    }
+    QVERIFY(beltSeen);
   }
 
   void newDataFillsTheView() {

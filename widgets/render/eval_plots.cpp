@@ -125,12 +125,22 @@ void fillEvalCharts(const Evaluator* session, const PluginInfo* plugin, const Ev
     }
   }
   std::vector<render::BoxSeries> series;
-  for (const std::string& id : order) series.push_back(stages[id]);
+  std::string names;  // the boxes left to right, by their short names ("CA" of "Cropping … (CA)")
+  for (const std::string& id : order) {
+    series.push_back(stages[id]);
+    const std::string& label = stages[id].label;
+    const size_t open = label.rfind('('), close = label.rfind(')');
+    names += (names.empty() ? "" : ", ") +
+             (open != std::string::npos && close > open + 1 ? label.substr(open + 1, close - open - 1) : label);
+  }
   if (charts.stageTimes)
     charts.stageTimes->setStageTimes(
         series,
-        QCoreApplication::translate("lb::PlotsPanel", "Stage times over %n frame(s)", nullptr,
-                                    static_cast<int>(counts.size()))
+        (QCoreApplication::translate("lb::PlotsPanel", "Stage times over %n frame(s)", nullptr,
+                                     static_cast<int>(counts.size())) +
+         (names.empty() ? QString()
+                        : QCoreApplication::translate("lb::PlotsPanel", " — boxes left to right: %1")
+                              .arg(QString::fromStdString(names))))
             .toStdString(),
         QCoreApplication::translate("lb::PlotsPanel", "ms").toStdString());
   const QString level = objects ? QCoreApplication::translate("lb::PlotsPanel", "objects")

@@ -81,6 +81,19 @@ Rgb outcomeColor(PointOutcome outcome) {
   return {};
 }
 
+Rgb liftedForDark(Rgb c) {
+  // Rec. 601 luma is enough here: lift anything darker than a quarter of full scale.
+  const double luma = 0.299 * c.r + 0.587 * c.g + 0.114 * c.b;
+  constexpr double kFloor = 88.0;
+  if (luma >= kFloor) return c;
+  const double gain = luma > 1 ? kFloor / luma : 0.0;
+  const auto lift = [&](uint8_t v) {
+    const double scaled = gain > 0 ? v * gain : kFloor;
+    return static_cast<uint8_t>(std::min(255.0, std::round(scaled)));
+  };
+  return {lift(c.r), lift(c.g), lift(c.b)};
+}
+
 Rgb rampColor(double t) {
   // Viridis at nine stops, linearly interpolated.
   static constexpr std::array<std::array<double, 3>, 9> stops = {{{68, 1, 84},
@@ -161,7 +174,9 @@ Legend categorical(const ColorInputs& in, std::vector<uint8_t>& rgb, const std::
     auto it = colors.find(c);
     if (it == colors.end()) {
       const ClassInfo* info = table.find(c);
-      it = colors.emplace(c, info ? rgbOf(info->rgb()) : Rgb{255, 255, 255}).first;
+      Rgb color = info ? rgbOf(info->rgb()) : Rgb{255, 255, 255};
+      if (in.liftDark) color = liftedForDark(color);
+      it = colors.emplace(c, color).first;
     }
     put(rgb, i, it->second);
     ++counts[c];

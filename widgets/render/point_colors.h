@@ -31,6 +31,9 @@ Rgb rgbOf(uint32_t hex);  // 0xRRGGBB
 Rgb outcomeColor(PointOutcome outcome);
 // A perceptual ramp (viridis) at t in [0, 1].
 Rgb rampColor(double t);
+// A class colour brightened, keeping its hue, until it reads on the dark view background (the belt's
+// #303030 becomes a mid grey); brighter colours are returned unchanged.
+Rgb liftedForDark(Rgb c);
 
 struct LegendEntry {
   std::string label;  // class name (machine) or English text
@@ -51,6 +54,7 @@ struct ColorInputs {
   const ClassTable* classes = nullptr;  // builtin when null
   std::vector<uint16_t> errorClasses;   // classes scored in `errors` mode; empty = those predicted
   std::span<const uint32_t> shown;      // points on screen (ranges are computed over them); empty = all
+  bool liftDark = false;                // class colours through liftedForDark (a dark background)
 };
 
 // Classifies one point for the `errors` mode.

@@ -170,6 +170,7 @@ struct Scene::Impl {
   vtkNew<vtkCallbackCommand> beforeRender;
   std::optional<uint32_t> highlighted;  // a labeled object's id, drawn bright with its caption
   bool autoBackground = false;
+  bool liftDark = false;  // the class colours on screen went through liftedForDark
   size_t captionsUsed = 0;
   std::array<double, 6> gridBounds{0, -1, 0, -1, 0, -1};
 
@@ -225,6 +226,7 @@ struct Scene::Impl {
     renderer->AddViewProp(legendBox);
     legendTitle->GetTextProperty()->SetFontSize(14);
     legendTitle->GetTextProperty()->BoldOn();
+    legendTitle->GetTextProperty()->SetJustificationToRight();  // long titles grow into the view
     legendTitle->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
     legendTitle->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     renderer->AddViewProp(legendTitle);
@@ -361,6 +363,11 @@ struct Scene::Impl {
       in.errorClasses = errorClasses;
       if (subsetActive) in.shown = shown;
       legend = computeColors(mode, in, rgb);
+      liftDark = false;
+      if (autoBackground && !legend.continuous && !detail::isLight(detail::readableBackground(legend))) {
+        in.liftDark = liftDark = true;  // on the dark background, dark class colours are brightened
+        legend = computeColors(mode, in, rgb);
+      }
     } else {
       rgb.clear();
     }
@@ -411,7 +418,7 @@ struct Scene::Impl {
     }
     const double height = std::min(0.02 + 0.03 * static_cast<double>(entries.size()), 0.45);
     legendBox->SetPosition2(0.19, height);
-    legendTitle->GetPositionCoordinate()->SetValue(0.80, 0.035 + height);
+    legendTitle->GetPositionCoordinate()->SetValue(0.99, 0.035 + height);
   }
 
   void applyBackground(const std::array<double, 3>& bg) {
@@ -699,7 +706,11 @@ void Scene::labelsChanged(std::span<const uint32_t> changed) {
     for (uint32_t i : changed) {
       if (i >= n) continue;
       const uint16_t cls = labelClass(labels[i]);
-      if (cls != lastClass) c = classColor(d_->classes, cls), lastClass = cls;
+      if (cls != lastClass) {
+        c = classColor(d_->classes, cls);
+        if (d_->liftDark) c = liftedForDark(c);
+        lastClass = cls;
+      }
       for (uint8_t* out : {colors + 3 * size_t(i), d_->rgb.data() + 3 * size_t(i)}) {
         out[0] = c.r;
         out[1] = c.g;
