@@ -7,6 +7,7 @@
 
 #include "lidarbench/atomic_file.h"
 #include "lidarbench/error.h"
+#include "lidarbench/eval/evaluator.h"
 #include "lidarbench/plugin/plugin_registry.h"
 #include "lidarbench/plugin/preset.h"
 #include "lidarbench/plugin/runner.h"
@@ -48,6 +49,36 @@ class TestPluginApi : public QObject {
     for (const char* k : {"key", "label", "type", "default", "min", "max", "step", "unit", "description", "group"})
       QVERIFY2(p.contains(k), k);
     QCOMPARE(o["parameters"].toArray()[3].toObject()["choices"].toArray().size(), 2);
+  }
+
+  // Optional keys: "predicts" (classes scored by default) and per parameter "scale" / "symbol".
+  void metadataPredictsAndDisplayHints() {
+    const std::string text = R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
+      "predicts": ["ground", "idler_support"],
+      "parameters":[{"key":"b","label":"B","type":"int","default":30,"min":1,"max":100000,"scale":"log",
+                     "symbol":"b_th"}]})";
+    const PluginInfo info = parsePluginMetadata(text, "m.json");
+    QCOMPARE(info.predicts, (std::vector<std::string>{"ground", "idler_support"}));
+    QCOMPARE(info.schema.specs()[0].scale, ParameterSpec::Scale::Log);
+    QCOMPARE(info.schema.specs()[0].symbol, std::string("b_th"));
+    const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(pluginInfoJson(info))).object();
+    QCOMPARE(o["predicts"].toArray().size(), 2);
+    QCOMPARE(o["parameters"].toArray()[0].toObject()["scale"].toString(), QStringLiteral("log"));
+    QCOMPARE(predictedClassIds(info, ClassTable::builtin()), (std::vector<uint16_t>{1, 2}));
+    // A plugin that declares nothing predicts nothing in particular: every class is scored.
+    QVERIFY(parsePluginMetadata(kMetadata, "demo.json").predicts.empty());
+    QVERIFY(errorOf([] {
+              parsePluginMetadata(R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
+                 "predicts": "ground"})", "m.json");
+            }).contains("'predicts'"));
+    QVERIFY(errorOf([] {
+              parsePluginMetadata(R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
+                 "parameters":[{"key":"a","label":"A","type":"double","default":0,"min":0,"max":1,"scale":"cubic"}]})",
+                                  "m.json");
+            }).contains("'scale'"));
+    PluginInfo unknown = info;
+    unknown.predicts = {"no_such_class"};
+    QVERIFY(errorOf([&] { predictedClassIds(unknown, ClassTable::builtin()); }).contains("no_such_class"));
   }
 
   void metadataErrors() {
