@@ -68,13 +68,16 @@ class TestPluginApi : public QObject {
     // A plugin that declares nothing predicts nothing in particular: every class is scored.
     QVERIFY(parsePluginMetadata(kMetadata, "demo.json").predicts.empty());
     QVERIFY(errorOf([] {
-              parsePluginMetadata(R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
-                 "predicts": "ground"})", "m.json");
+              parsePluginMetadata(
+                  R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
+                 "predicts": "ground"})",
+                  "m.json");
             }).contains("'predicts'"));
     QVERIFY(errorOf([] {
-              parsePluginMetadata(R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
+              parsePluginMetadata(
+                  R"({"id":"x","name":"n","version":"1","category":"c","api":1,"description":"d",
                  "parameters":[{"key":"a","label":"A","type":"double","default":0,"min":0,"max":1,"scale":"cubic"}]})",
-                                  "m.json");
+                  "m.json");
             }).contains("'scale'"));
     PluginInfo unknown = info;
     unknown.predicts = {"no_such_class"};

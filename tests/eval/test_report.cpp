@@ -102,9 +102,9 @@ class TestReport : public QObject {
     const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &err);
     QCOMPARE(err.error, QJsonParseError::NoError);
     const QJsonObject root = doc.object();
-    QCOMPARE(keysOf(root), sorted({"algorithm", "version", "parameters", "source", "frames", "roi",
-                                   "match_radius", "classes", "scored_classes", "points", "objects", "timing",
-                                   "point_counts"}));
+    QCOMPARE(keysOf(root),
+             sorted({"algorithm", "version", "parameters", "source", "frames", "roi", "match_radius",
+                     "classes", "scored_classes", "points", "objects", "timing", "point_counts"}));
     QCOMPARE(root["classes"].toString(), QStringLiteral("all"));  // the plugin declares no predicted classes
     QVERIFY(root["scored_classes"].isNull());
     QCOMPARE(root["algorithm"].toString(), QStringLiteral("test.algo"));

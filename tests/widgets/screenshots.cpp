@@ -66,7 +66,8 @@ int main(int argc, char** argv) {
 
   MainWindow w;
   w.labelController()->setClosePrompt([](size_t) { return LabelController::CloseChoice::Keep; });
-  w.labelController()->setRecoveryPrompt([](const auto&) { return LabelController::RecoveryChoice::Discard; });
+  w.labelController()->setRecoveryPrompt(
+      [](const auto&) { return LabelController::RecoveryChoice::Discard; });
   w.resize(1600, 960);
   w.show();
   if (!QTest::qWaitForWindowExposed(&w)) return 1;

@@ -170,7 +170,9 @@ class TestWorkbenchUx : public QObject {
     QVERIFY(!w_->controller()->stats().playing);
     // Once the frame in flight (read before the pause) is on screen, nothing else arrives.
     QVERIFY(QTest::qWaitFor(
-        [&] { return shownIndex() == w_->controller()->stats().currentIndex && w_->controller()->delivered() > 0; },
+        [&] {
+          return shownIndex() == w_->controller()->stats().currentIndex && w_->controller()->delivered() > 0;
+        },
         10000));
     QTest::qWait(200);
     const int64_t edited = shownIndex();
@@ -434,7 +436,8 @@ class TestWorkbenchUx : public QObject {
     QVERIFY(QTest::qWaitFor(
         [&] {
           for (QWidget* top : QApplication::topLevelWidgets())
-            if (top->objectName() == QLatin1String("plotWindow") && top->isVisible()) window = qobject_cast<QDialog*>(top);
+            if (top->objectName() == QLatin1String("plotWindow") && top->isVisible())
+              window = qobject_cast<QDialog*>(top);
           return window != nullptr;
         },
         5000));
@@ -458,7 +461,8 @@ class TestWorkbenchUx : public QObject {
     // An earlier colour mode (errors) does not carry over to an unlabeled file: it opens by height.
     w_->view()->scene().setColorMode(render::ColorMode::Errors);
     QVERIFY(w_->openSource(QString::fromStdString(single_)));
-    QVERIFY(QTest::qWaitFor([&] { return w_->view()->scene().data().frame->size() == 30 * 30 + 180; }, 20000));
+    QVERIFY(
+        QTest::qWaitFor([&] { return w_->view()->scene().data().frame->size() == 30 * 30 + 180; }, 20000));
     QCOMPARE(w_->view()->scene().colorMode(), render::ColorMode::Height);
   }
 
@@ -491,14 +495,18 @@ class TestWorkbenchUx : public QObject {
     };
     QCOMPARE(scoredClasses(), QStringList{QStringLiteral("idler_support")});  // no belts, no structures
     QVERIFY(stats->row(QStringLiteral("frame objects"), QStringLiteral("idler_support")));
-    QVERIFY(stats->findChild<QLabel*>(QStringLiteral("scoreScope"))->text().contains(QLatin1String("idler_support")));
+    QVERIFY(stats->findChild<QLabel*>(QStringLiteral("scoreScope"))
+                ->text()
+                .contains(QLatin1String("idler_support")));
     auto* dock = w_->findChild<QDockWidget*>(QStringLiteral("statsDock"));
     dock->show();
     dock->raise();
     QVERIFY(QTest::qWaitFor([&] { return stats->scoreAllBox()->isVisible(); }, 5000));
-    QTest::mouseClick(stats->scoreAllBox(), Qt::LeftButton, {}, QPoint(8, stats->scoreAllBox()->height() / 2));
+    QTest::mouseClick(stats->scoreAllBox(), Qt::LeftButton, {},
+                      QPoint(8, stats->scoreAllBox()->height() / 2));
     QVERIFY(stats->scoreAllClasses());
-    QVERIFY(QTest::qWaitFor([&] { return labels()->frameEvaluation() && scoredClasses().size() > 1; }, 30000));
+    QVERIFY(
+        QTest::qWaitFor([&] { return labels()->frameEvaluation() && scoredClasses().size() > 1; }, 30000));
   }
 
   // --- 9 -----------------------------------------------------------------------------------------------

@@ -130,8 +130,9 @@ void fillEvalCharts(const Evaluator* session, const PluginInfo* plugin, const Ev
     series.push_back(stages[id]);
     const std::string& label = stages[id].label;
     const size_t open = label.rfind('('), close = label.rfind(')');
-    names += (names.empty() ? "" : ", ") +
-             (open != std::string::npos && close > open + 1 ? label.substr(open + 1, close - open - 1) : label);
+    names +=
+        (names.empty() ? "" : ", ") +
+        (open != std::string::npos && close > open + 1 ? label.substr(open + 1, close - open - 1) : label);
   }
   if (charts.stageTimes)
     charts.stageTimes->setStageTimes(
