@@ -1,10 +1,11 @@
 // lidarbench-cli eval ALGO SOURCE [--labels DIR] [--set k=v]… [--preset FILE] [--frames N] [--match-radius M]
 //   [--roi SPEC]… [--channel-segment ZLOW,ZHIGH] [--sensor NAME --pose P] [--json F] [--csv F] [--markdown F]
-//   [--shard I/N --out DIR]
+//   [--shard I/N --out DIR] [--plots DIR] [--all-classes]
 #include <filesystem>
 #include <iostream>
 
 #include "cli_util.h"
+#include "eval_plots_cli.h"
 #include "lidarbench/dataset.h"
 #include "lidarbench/error.h"
 #include "lidarbench/eval/eval_input.h"
@@ -21,6 +22,18 @@ namespace {
 
 QString q(const std::string& s) {
   return QString::fromStdString(s);
+}
+
+// The plot files as the Markdown report links them: relative to the report's directory.
+std::vector<std::string> plotPathsFor(const std::string& plotsDir, const std::string& markdown,
+                                      const std::vector<std::string>& names) {
+  std::error_code ec;
+  const fs::path base =
+      markdown.empty() || markdown == "-" ? fs::current_path(ec) : fs::absolute(markdown, ec).parent_path();
+  const fs::path rel = fs::absolute(plotsDir, ec).lexically_relative(base);
+  std::vector<std::string> out;
+  for (const std::string& n : names) out.push_back((rel.empty() ? fs::path(n) : rel / n).generic_string());
+  return out;
 }
 
 }  // namespace
@@ -55,6 +68,12 @@ int runEval(const QStringList& args) {
   addShardOption(parser);
   parser.addOption({QStringLiteral("out"), tr("With --shard: the part directory for 'lidarbench-cli merge'."),
                     QStringLiteral("DIR")});
+  parser.addOption({QStringLiteral("plots"),
+                    tr("Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; "
+                       "a Markdown report embeds them."),
+                    QStringLiteral("DIR")});
+  parser.addOption({QStringLiteral("all-classes"),
+                    tr("Score every class (default: only the classes the plugin declares it predicts).")});
   if (!parseCommand(parser, args, specOf("eval"), 2, 2)) return 0;
   const std::string partOut = toStd(parser.value(QStringLiteral("out")));
   if (parser.isSet(QStringLiteral("shard")) != !partOut.empty())
@@ -93,6 +112,8 @@ int runEval(const QStringList& args) {
     pose = parsePose(toStd(parser.value(QStringLiteral("pose"))), "--pose");
   const std::optional<SensorSetup> sensor = resolveEvalSensor(*source, sensorName, pose);
   options.roi = RegionOfInterest(specs, sensor, segment);
+  if (!parser.isSet(QStringLiteral("all-classes")))
+    options.scoredClasses = predictedClassIds(setup.info, classes);
   Evaluator evaluator(setup.info, options);
   RunContext ctx;
   ctx.setSensor(sensor);
@@ -110,7 +131,9 @@ int runEval(const QStringList& args) {
                   {evaluator, setup, classes, toStd(pos[1]),
                    partHeader("eval", *shard, setup, toStd(pos[1]), parser), std::move(stagePoints)});
 
-  const EvalReportInput report{evaluator, setup.parameters, classes, toStd(pos[1])};
+  EvalReportInput report{evaluator, setup.parameters, classes, toStd(pos[1])};
+  if (const std::string plotsDir = toStd(parser.value(QStringLiteral("plots"))); !plotsDir.empty())
+    report.plots = plotPathsFor(plotsDir, mdOut, writeEvalPlots(plotsDir, evaluator));
   if (!jsonOut.empty()) writeOutput(jsonOut, evalJson(report));
   if (!csvOut.empty()) writeOutput(csvOut, evalCsv(report));
   if (!mdOut.empty()) writeOutput(mdOut, evalMarkdown(report));

@@ -30,3 +30,9 @@ add_dependencies(test_cli_shard lidarbench-cli lbplugin_idler_density lbplugin_g
 # sweep (threshold tuning): rows equal eval, bad --vary specs, kill -9 + resume, shards + merge, stage reuse.
 lb_add_qt_test(NAME test_cli_sweep SOURCES test_cli_sweep.cpp LABELS cli eval TIMEOUT 900)
 add_dependencies(test_cli_sweep lidarbench-cli lbplugin_idler_density)
+# eval --plots (offscreen, DISPLAY unset) and the predicted-classes default (issue 13).
+if(TARGET lidarbench_offscreen)
+  lb_add_qt_test(NAME test_cli_eval_plots SOURCES test_eval_plots.cpp LABELS cli LIBRARIES lidarbench_render
+                 TIMEOUT 600)
+  add_dependencies(test_cli_eval_plots lidarbench-cli lbplugin_idler_density)
+endif()

@@ -11,6 +11,7 @@ class vtkRenderer;
 
 namespace lb::render {
 
+class Chart;
 class Scene;
 
 class OffscreenRenderer {
@@ -24,10 +25,13 @@ class OffscreenRenderer {
   Image render(Scene& scene);
   // Any renderer, e.g. a chart's (render::Chart, render::SweepChart).
   Image render(vtkRenderer* renderer);
+  // The same evaluation charts the GUI's Plots dock draws (eval --plots).
+  Image render(Chart& chart);
   int width() const;
   int height() const;
 
  private:
+  Image renderWith(vtkRenderer* renderer);
   struct Impl;
   std::unique_ptr<Impl> d_;
 };

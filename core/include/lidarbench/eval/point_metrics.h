@@ -32,6 +32,8 @@ class PointMetrics {
   // Adds stored counts of one class (restoring a frame's metrics written by eval --shard).
   void addCounts(uint16_t classId, const ClassCounts& counts) { classes_[classId] += counts; }
   void reset() { classes_.clear(); }
+  // Drops every class not in `classes` (evaluation restricted to the classes a plugin predicts).
+  void keepOnly(const std::vector<uint16_t>& classes);
 
   // Classes with at least one TP, FP or FN, by id (class 0 never appears).
   const std::map<uint16_t, ClassCounts>& perClass() const { return classes_; }

@@ -34,6 +34,9 @@ struct PluginInfo {
   // Frame capabilities the plugin needs (metadata "requires", e.g. ["ring"]); the runner provides them
   // before run() or refuses the frame with a message naming what is missing.
   std::vector<std::string> requiredCapabilities;
+  // Class names the plugin predicts (metadata key "predicts"); empty = not declared. Evaluation scores
+  // only these classes by default, so classes the plugin never outputs do not dilute its scores.
+  std::vector<std::string> predicts;
   std::string path;  // file it was loaded from ("" for plugins built into the executable)
 };
 
