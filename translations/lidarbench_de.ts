@@ -27,7 +27,7 @@
         <translation>&amp;Zurücksetzen</translation>
     </message>
     <message>
-        <source>Reset every parameter to the plugin's default</source>
+        <source>Reset every parameter to the plugin&apos;s default</source>
         <translation>Alle Parameter auf die Standardwerte des Plugins zurücksetzen</translation>
     </message>
     <message>
@@ -39,12 +39,19 @@
         <translation>Plugin erneut auf den angezeigten Frame anwenden</translation>
     </message>
     <message>
-        <source>Range %1 to %2%3</source>
-        <translation>Bereich %1 bis %2%3</translation>
-    </message>
-    <message>
         <source>no plugin selected</source>
         <translation>kein Plugin ausgewählt</translation>
+    </message>
+    <message>
+        <source>Reset to Defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -90,6 +97,213 @@
     </message>
 </context>
 <context>
+    <name>lb::Bag</name>
+    <message>
+        <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: mixes sqlite3 and MCAP files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no rosbag2_bagfile_information</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: lists no bag files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: interpolation must be sequence or driver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no topic %2 (topics: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2, message %3: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2: frame %3 could not be decoded again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has %3 frames; there is no frame %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR message of %1 bytes has no encapsulation header</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished">%1: %2</translation>
+    </message>
+    <message>
+        <source>implausible uncompressed size %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uncompressed chunk of %1 bytes claims %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrupt zstd chunk (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zstd chunk inflates to %1 bytes, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrupt lz4 chunk (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zstd compression failed (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lz4 compression failed (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: field of %2 bytes runs past the record&apos;s end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: corrupt MCAP at offset %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: message on unknown channel %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: write failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot create</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot rename into place (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 has no x, y and z fields</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such bag file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: message row %2 has disappeared</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open as sqlite3 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::BatchRun</name>
     <message>
         <source>Choose an algorithm first</source>
@@ -129,6 +343,20 @@
     </message>
 </context>
 <context>
+    <name>lb::Capabilities</name>
+    <message>
+        <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::ChartView</name>
+    <message>
+        <source>Open in Window</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::ClassPalette</name>
     <message>
         <source>Class</source>
@@ -150,8 +378,8 @@
 <context>
     <name>lb::ClassTable</name>
     <message>
-        <source>%1: expected a 'classes:' list</source>
-        <translation>%1: 'classes:'-Liste erwartet</translation>
+        <source>%1: expected a &apos;classes:&apos; list</source>
+        <translation>%1: &apos;classes:&apos;-Liste erwartet</translation>
     </message>
     <message>
         <source>%1: each class must be a map {id, name, color, key}</source>
@@ -162,56 +390,56 @@
         <translation>%1: Klassen-ID %2 liegt außerhalb von 0–65535</translation>
     </message>
     <message>
-        <source>%1: class name '%2' must be lower-case letters, digits and '_'</source>
-        <translation>%1: Klassenname '%2' darf nur Kleinbuchstaben, Ziffern und '_' enthalten</translation>
+        <source>%1: class name &apos;%2&apos; must be lower-case letters, digits and &apos;_&apos;</source>
+        <translation>%1: Klassenname &apos;%2&apos; darf nur Kleinbuchstaben, Ziffern und &apos;_&apos; enthalten</translation>
     </message>
     <message>
-        <source>%1: colour '%2' of class '%3' is not #rrggbb</source>
-        <translation>%1: Farbe '%2' der Klasse '%3' ist nicht im Format #rrggbb</translation>
+        <source>%1: colour &apos;%2&apos; of class &apos;%3&apos; is not #rrggbb</source>
+        <translation>%1: Farbe &apos;%2&apos; der Klasse &apos;%3&apos; ist nicht im Format #rrggbb</translation>
     </message>
     <message>
-        <source>%1: shortcut key '%2' must be one character</source>
-        <translation>%1: Tastenkürzel '%2' muss genau ein Zeichen sein</translation>
+        <source>%1: shortcut key &apos;%2&apos; must be one character</source>
+        <translation>%1: Tastenkürzel &apos;%2&apos; muss genau ein Zeichen sein</translation>
     </message>
     <message>
         <source>%1: class id %2 appears twice</source>
         <translation>%1: Klassen-ID %2 kommt doppelt vor</translation>
     </message>
     <message>
-        <source>%1: class name '%2' appears twice</source>
-        <translation>%1: Klassenname '%2' kommt doppelt vor</translation>
+        <source>%1: class name &apos;%2&apos; appears twice</source>
+        <translation>%1: Klassenname &apos;%2&apos; kommt doppelt vor</translation>
     </message>
     <message>
-        <source>%1: shortcut key '%2' is used twice</source>
-        <translation>%1: Tastenkürzel '%2' wird doppelt verwendet</translation>
+        <source>%1: shortcut key &apos;%2&apos; is used twice</source>
+        <translation>%1: Tastenkürzel &apos;%2&apos; wird doppelt verwendet</translation>
     </message>
     <message>
         <source>%1: class id %2 is reserved (user classes use ids from 100)</source>
         <translation>%1: Klassen-ID %2 ist reserviert (Benutzerklassen verwenden IDs ab 100)</translation>
     </message>
     <message>
-        <source>%1: class id %2 must be named '%3', not '%4'</source>
-        <translation>%1: Klassen-ID %2 muss '%3' heißen, nicht '%4'</translation>
+        <source>%1: class id %2 must be named &apos;%3&apos;, not &apos;%4&apos;</source>
+        <translation>%1: Klassen-ID %2 muss &apos;%3&apos; heißen, nicht &apos;%4&apos;</translation>
     </message>
     <message>
         <source>%1: class 0 (unlabeled) is missing</source>
         <translation>%1: Klasse 0 (ohne Label) fehlt</translation>
     </message>
     <message>
-        <source>%1: unknown class '%2'</source>
-        <translation>%1: unbekannte Klasse '%2'</translation>
+        <source>%1: unknown class &apos;%2&apos;</source>
+        <translation>%1: unbekannte Klasse &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>class name '%1' must be lower-case letters, digits and '_'</source>
-        <translation>Klassenname '%1' darf nur Kleinbuchstaben, Ziffern und '_' enthalten</translation>
+        <source>class name &apos;%1&apos; must be lower-case letters, digits and &apos;_&apos;</source>
+        <translation>Klassenname &apos;%1&apos; darf nur Kleinbuchstaben, Ziffern und &apos;_&apos; enthalten</translation>
     </message>
     <message>
-        <source>colour '%1' is not #rrggbb</source>
-        <translation>Farbe '%1' ist nicht im Format #rrggbb</translation>
+        <source>colour &apos;%1&apos; is not #rrggbb</source>
+        <translation>Farbe &apos;%1&apos; ist nicht im Format #rrggbb</translation>
     </message>
     <message>
-        <source>class '%1' exists already</source>
-        <translation>Klasse '%1' existiert bereits</translation>
+        <source>class &apos;%1&apos; exists already</source>
+        <translation>Klasse &apos;%1&apos; existiert bereits</translation>
     </message>
     <message>
         <source>class id %1 is reserved or in use (user classes use free ids from 100)</source>
@@ -245,16 +473,16 @@
         <translation>Zeile %1, Spalte %2: leerer Wert</translation>
     </message>
     <message>
-        <source>line %1, column %2: '%3' is not a number</source>
-        <translation>Zeile %1, Spalte %2: '%3' ist keine Zahl</translation>
+        <source>line %1, column %2: &apos;%3&apos; is not a number</source>
+        <translation>Zeile %1, Spalte %2: &apos;%3&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>line %1: label '%2' is not an integer from 0 to 4294967295</source>
-        <translation>Zeile %1: Label '%2' ist keine ganze Zahl von 0 bis 4294967295</translation>
+        <source>line %1: label &apos;%2&apos; is not an integer from 0 to 4294967295</source>
+        <translation>Zeile %1: Label &apos;%2&apos; ist keine ganze Zahl von 0 bis 4294967295</translation>
     </message>
     <message>
-        <source>line %1: ring '%2' is not an integer from 0 to 65535</source>
-        <translation>Zeile %1: Ring '%2' ist keine ganze Zahl von 0 bis 65535</translation>
+        <source>line %1: ring &apos;%2&apos; is not an integer from 0 to 65535</source>
+        <translation>Zeile %1: Ring &apos;%2&apos; ist keine ganze Zahl von 0 bis 65535</translation>
     </message>
     <message>
         <source>no points (only comments or blank lines)</source>
@@ -268,24 +496,24 @@
         <translation>%1:%2: %3 kommagetrennte Felder erwartet, %4 erhalten</translation>
     </message>
     <message>
-        <source>%1:%2: '%3' is not a number</source>
-        <translation>%1:%2: '%3' ist keine Zahl</translation>
+        <source>%1:%2: &apos;%3&apos; is not a number</source>
+        <translation>%1:%2: &apos;%3&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>%1:%2: '%3' is not a non-negative integer</source>
-        <translation>%1:%2: '%3' ist keine nichtnegative ganze Zahl</translation>
+        <source>%1:%2: &apos;%3&apos; is not a non-negative integer</source>
+        <translation>%1:%2: &apos;%3&apos; ist keine nichtnegative ganze Zahl</translation>
     </message>
     <message>
         <source>%1: expected a map {model, pose}</source>
         <translation>%1: Map {model, pose} erwartet</translation>
     </message>
     <message>
-        <source>%1: 'pose' must be a map {x, y, z, roll, pitch, yaw}</source>
-        <translation>%1: 'pose' muss eine Map {x, y, z, roll, pitch, yaw} sein</translation>
+        <source>%1: &apos;pose&apos; must be a map {x, y, z, roll, pitch, yaw}</source>
+        <translation>%1: &apos;pose&apos; muss eine Map {x, y, z, roll, pitch, yaw} sein</translation>
     </message>
     <message>
-        <source>%1: 'elevations' must be a list of degrees</source>
-        <translation>%1: 'elevations' muss eine Liste von Winkeln in Grad sein</translation>
+        <source>%1: &apos;elevations&apos; must be a list of degrees</source>
+        <translation>%1: &apos;elevations&apos; muss eine Liste von Winkeln in Grad sein</translation>
     </message>
     <message>
         <source>%1: %2 labels for a frame of %3 points</source>
@@ -317,6 +545,18 @@
     <message>
         <source>point metrics: %1 predicted classes, %2 truth labels and %3 region flags do not agree</source>
         <translation>Punktmetriken: %1 vorhergesagte Klassen, %2 Referenzlabels und %3 Bereichsmarkierungen stimmen nicht überein</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
+        <translation type="unfinished">%1: Frame %2 hat keine Labels (labels/%3.label oder objects/%3.yaml)</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
+        <translation type="unfinished">%1: Frame %2 hat keine Labels; --labels DIR angeben (ein gelabeltes Datensatz-Wurzelverzeichnis)</translation>
+    </message>
+    <message>
+        <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -469,16 +709,24 @@
         <source>Points after each stage</source>
         <translation>Punkte nach jeder Stufe</translation>
     </message>
+    <message>
+        <source>(the classes the plugin predicts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classes scored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation type="unfinished">Diagramme</translation>
+    </message>
 </context>
 <context>
     <name>lb::FileDropHandler</name>
     <message>
         <source>%1: no such file or directory</source>
         <translation>%1: Datei oder Verzeichnis nicht vorhanden</translation>
-    </message>
-    <message>
-        <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; dataset folders; session files)</source>
-        <translation>%1: keine Datei, die LidarBench öffnen kann (Punktwolken: pcd, ply, las, csv/xyz/txt, KITTI bin; Aufzeichnungen: pcap; Datensatzordner; Sitzungsdateien)</translation>
     </message>
     <message>
         <source>Cannot open the dropped item</source>
@@ -495,16 +743,16 @@
             <numerusform>%n weitere abgelegte Elemente ignoriert: es ist immer nur eine Quelle geöffnet</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Formats</name>
     <message>
-        <source>unknown format '%1' (expected pcd, ply, las, bin, csv or pcap)</source>
-        <translation>unbekanntes Format '%1' (erwartet: pcd, ply, las, bin, csv oder pcap)</translation>
-    </message>
-    <message>
-        <source>%1: LAZ (compressed LAS) is not supported; decompress it first, e.g. 'pdal translate in.laz out.las' or 'las2las -i in.laz -o out.las'</source>
-        <translation>%1: LAZ (komprimiertes LAS) wird nicht unterstützt; zuerst dekomprimieren, z. B. 'pdal translate in.laz out.las' oder 'las2las -i in.laz -o out.las'</translation>
+        <source>%1: LAZ (compressed LAS) is not supported; decompress it first, e.g. &apos;pdal translate in.laz out.las&apos; or &apos;las2las -i in.laz -o out.las&apos;</source>
+        <translation>%1: LAZ (komprimiertes LAS) wird nicht unterstützt; zuerst dekomprimieren, z. B. &apos;pdal translate in.laz out.las&apos; oder &apos;las2las -i in.laz -o out.las&apos;</translation>
     </message>
     <message>
         <source>%1: a capture holds many frames; open it as a SOURCE, not as a single frame</source>
@@ -519,16 +767,16 @@
         <translation>%1: %2 Labels für %3 Punkte</translation>
     </message>
     <message>
-        <source>%1: cannot write format '%2' as a single frame</source>
-        <translation>%1: Format '%2' kann nicht als einzelner Frame geschrieben werden</translation>
+        <source>%1: cannot write format &apos;%2&apos; as a single frame</source>
+        <translation>%1: Format &apos;%2&apos; kann nicht als einzelner Frame geschrieben werden</translation>
     </message>
     <message>
-        <source>field '%1' appears twice</source>
-        <translation>Feld '%1' kommt doppelt vor</translation>
+        <source>field &apos;%1&apos; appears twice</source>
+        <translation>Feld &apos;%1&apos; kommt doppelt vor</translation>
     </message>
     <message>
-        <source>field '%1' has COUNT %2; coordinates need COUNT 1</source>
-        <translation>Feld '%1' hat COUNT %2; Koordinaten benötigen COUNT 1</translation>
+        <source>field &apos;%1&apos; has COUNT %2; coordinates need COUNT 1</source>
+        <translation>Feld &apos;%1&apos; hat COUNT %2; Koordinaten benötigen COUNT 1</translation>
     </message>
     <message>
         <source>the points have no x, y and z fields</source>
@@ -546,12 +794,16 @@
         <source>%1 of %2 points have NaN or infinite coordinates</source>
         <translation>%1 von %2 Punkten haben NaN- oder unendliche Koordinaten</translation>
     </message>
+    <message>
+        <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Frame</name>
     <message>
-        <source>%1: frame array '%2' does not match the point count %3</source>
-        <translation>%1: Frame-Array '%2' passt nicht zur Punktanzahl %3</translation>
+        <source>%1: frame array &apos;%2&apos; does not match the point count %3</source>
+        <translation>%1: Frame-Array &apos;%2&apos; passt nicht zur Punktanzahl %3</translation>
     </message>
 </context>
 <context>
@@ -559,10 +811,6 @@
     <message>
         <source>the frame has no ring numbers: the dot-product method needs a ring-organised scan (Velodyne or simulated)</source>
         <translation>der Frame hat keine Ringnummern: das Skalarprodukt-Verfahren benötigt einen ringweise organisierten Scan (Velodyne oder simuliert)</translation>
-    </message>
-    <message>
-        <source>a point has no valid ring number: the dot-product method needs a ring-organised scan</source>
-        <translation>ein Punkt hat keine gültige Ringnummer: das Skalarprodukt-Verfahren benötigt einen ringweise organisierten Scan</translation>
     </message>
     <message>
         <source>empty frame</source>
@@ -580,6 +828,14 @@
         <source>no ground plane: the ground candidates are collinear</source>
         <translation>keine Bodenebene: die Bodenkandidaten sind kollinear</translation>
     </message>
+    <message>
+        <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no point of the frame has a ring number</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::GroundGpf</name>
@@ -592,8 +848,173 @@
         <translation>Frame hat NaN- oder unendliche Koordinaten</translation>
     </message>
     <message>
-        <source>no ground plane: every segment's seeds are fewer than 3 or collinear</source>
+        <source>no ground plane: every segment&apos;s seeds are fewer than 3 or collinear</source>
         <translation>keine Bodenebene: in jedem Segment gibt es weniger als 3 Startpunkte oder sie sind kollinear</translation>
+    </message>
+</context>
+<context>
+    <name>lb::GroundPlaneRansac</name>
+    <message>
+        <source>frame has NaN or infinite coordinates</source>
+        <translation type="unfinished">Frame hat NaN- oder unendliche Koordinaten</translation>
+    </message>
+    <message>
+        <source>fewer than 3 points with a return: no plane can be fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no ground plane: every sample was collinear or outside the axis constraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::GroundZones</name>
+    <message>
+        <source>empty frame</source>
+        <translation type="unfinished">leerer Frame</translation>
+    </message>
+    <message>
+        <source>frame has NaN or infinite coordinates</source>
+        <translation type="unfinished">Frame hat NaN- oder unendliche Koordinaten</translation>
+    </message>
+    <message>
+        <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no point lies between min_range and max_range of the sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::Hdf5</name>
+    <message>
+        <source>missing dataset &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a dataset (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; must be %2, not %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; must be one-dimensional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read dataset &apos;%1&apos; (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;objects&apos; is not a dataset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; must be one-dimensional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; is too long</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read dataset &apos;objects&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: group %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>format_version %1 is not supported (1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing group /frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>/frames is not a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot list /frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;origin&apos; must be [x, y, z]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not an HDF5 file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open as HDF5 (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: frame %2 does not exist (%3 frames)</source>
+        <translation type="unfinished">%1: Frame %2 existiert nicht (%3 Frames)</translation>
+    </message>
+    <message>
+        <source>%1: the deflate level must be 0–9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this HDF5 library has no deflate filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the file (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create group /frames (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: group %2: %3 labels for %4 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the group (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write dataset &apos;objects&apos; (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the file (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -615,7 +1036,7 @@
         <translation>keine Bodenebene gefunden (die beste Ebene verläuft durch den Sensor)</translation>
     </message>
     <message>
-        <source>no ground plane found (the best plane is tilted more than ground_max_tilt from the sensor's z axis)</source>
+        <source>no ground plane found (the best plane is tilted more than ground_max_tilt from the sensor&apos;s z axis)</source>
         <translation>keine Bodenebene gefunden (die beste Ebene ist um mehr als ground_max_tilt gegen die z-Achse des Sensors geneigt)</translation>
     </message>
     <message>
@@ -656,6 +1077,10 @@
     <message>
         <source>%1: %2 of %3 points have NaN or infinite coordinates</source>
         <translation>%1: %2 von %3 Punkten haben NaN- oder unendliche Koordinaten</translation>
+    </message>
+    <message>
+        <source>%1: read error after %2 of %3 points</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -925,6 +1350,14 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>Session report written to %1</source>
         <translation>Sitzungsbericht in %1 geschrieben</translation>
     </message>
+    <message>
+        <source>Playback paused while labeling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the frame)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::LabelEdit</name>
@@ -1011,6 +1444,42 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>Recover labels</source>
         <translation>Labels wiederherstellen</translation>
     </message>
+    <message numerus="yes">
+        <source>Erase %Ln point(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %Ln point(s) as %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Change %Ln point label(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Create %1 object %2 (%Ln point(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Delete %1 object %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit %1 object %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::LabelTools</name>
@@ -1034,12 +1503,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: Label-Datei hat %2 Punkte, ihr Frame aber %3</translation>
     </message>
     <message>
-        <source>%1: expected a map with an 'objects:' list</source>
-        <translation>%1: Map mit einer 'objects:'-Liste erwartet</translation>
+        <source>%1: expected a map with an &apos;objects:&apos; list</source>
+        <translation>%1: Map mit einer &apos;objects:&apos;-Liste erwartet</translation>
     </message>
     <message>
-        <source>%1: 'objects' must be a list</source>
-        <translation>%1: 'objects' muss eine Liste sein</translation>
+        <source>%1: &apos;objects&apos; must be a list</source>
+        <translation>%1: &apos;objects&apos; muss eine Liste sein</translation>
     </message>
     <message>
         <source>%1: each object must be a map</source>
@@ -1061,24 +1530,24 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>EVLR %1 von %2 wird vom Dateiende abgeschnitten</translation>
     </message>
     <message>
-        <source>VLR %1 of %2 runs into the point data (the header's VLR count or point offset is wrong)</source>
+        <source>VLR %1 of %2 runs into the point data (the header&apos;s VLR count or point offset is wrong)</source>
         <translation>VLR %1 von %2 reicht in die Punktdaten hinein (VLR-Anzahl oder Punkt-Offset im Header ist falsch)</translation>
     </message>
     <message>
-        <source>EVLR %1 ('%2' %3) claims %4 bytes, more than the file holds</source>
-        <translation>EVLR %1 ('%2' %3) beansprucht %4 Bytes, mehr als die Datei enthält</translation>
+        <source>EVLR %1 (&apos;%2&apos; %3) claims %4 bytes, more than the file holds</source>
+        <translation>EVLR %1 (&apos;%2&apos; %3) beansprucht %4 Bytes, mehr als die Datei enthält</translation>
     </message>
     <message>
-        <source>VLR %1 ('%2' %3) claims %4 bytes and runs into the point data</source>
-        <translation>VLR %1 ('%2' %3) beansprucht %4 Bytes und reicht in die Punktdaten hinein</translation>
+        <source>VLR %1 (&apos;%2&apos; %3) claims %4 bytes and runs into the point data</source>
+        <translation>VLR %1 (&apos;%2&apos; %3) beansprucht %4 Bytes und reicht in die Punktdaten hinein</translation>
     </message>
     <message>
         <source>empty file</source>
         <translation>leere Datei</translation>
     </message>
     <message>
-        <source>not a LAS file (no 'LASF' signature)</source>
-        <translation>keine LAS-Datei (keine 'LASF'-Signatur)</translation>
+        <source>not a LAS file (no &apos;LASF&apos; signature)</source>
+        <translation>keine LAS-Datei (keine &apos;LASF&apos;-Signatur)</translation>
     </message>
     <message>
         <source>truncated: %1 bytes, but a LAS header alone needs %2</source>
@@ -1428,34 +1897,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>&amp;Wiedergabe</translation>
     </message>
     <message>
-        <source>&amp;Play / Pause</source>
-        <translation>&amp;Abspielen / Pause</translation>
-    </message>
-    <message>
-        <source>&amp;Next Frame</source>
-        <translation>&amp;Nächster Frame</translation>
-    </message>
-    <message>
-        <source>Ctrl+Right</source>
-        <translation>Ctrl+Right</translation>
-    </message>
-    <message>
-        <source>P&amp;revious Frame</source>
-        <translation>&amp;Vorheriger Frame</translation>
-    </message>
-    <message>
-        <source>Ctrl+Left</source>
-        <translation>Ctrl+Left</translation>
-    </message>
-    <message>
-        <source>&amp;First Frame</source>
-        <translation>&amp;Erster Frame</translation>
-    </message>
-    <message>
-        <source>Ctrl+Home</source>
-        <translation>Ctrl+Home</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
@@ -1466,10 +1907,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>About &amp;Qt</source>
         <translation>Über &amp;Qt</translation>
-    </message>
-    <message>
-        <source>%1 – LidarBench</source>
-        <translation>%1 – LidarBench</translation>
     </message>
     <message>
         <source>Opened %1</source>
@@ -1539,6 +1976,33 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
             <numerusform>%n Punkt</numerusform>
             <numerusform>%n Punkte</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>&amp;Messages…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] – LidarBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::MessagePanel</name>
+    <message>
+        <source>All Messages…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dismiss</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No messages in this session.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1646,10 +2110,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Maximale Iterationen</translation>
     </message>
     <message>
-        <source>RANSAC iterations.</source>
-        <translation>RANSAC-Iterationen.</translation>
-    </message>
-    <message>
         <source>Plane normal axis</source>
         <translation>Normalenachse der Ebene</translation>
     </message>
@@ -1702,7 +2162,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Schwellenwert für den Schritt nach außen</translation>
     </message>
     <message>
-        <source>Each step between consecutive points of a column must move outward (horizontal distance from the sensor) by more than this; walls and poles fail it. Default measured on sim:crane_yard: same candidate precision from -0.05 to 0.02 m, recall falls above it (a nose-down sensor's near-field rings advance only about 5 cm).</source>
+        <source>Each step between consecutive points of a column must move outward (horizontal distance from the sensor) by more than this; walls and poles fail it. Default measured on sim:crane_yard: same candidate precision from -0.05 to 0.02 m, recall falls above it (a nose-down sensor&apos;s near-field rings advance only about 5 cm).</source>
         <translation>Jeder Schritt zwischen aufeinanderfolgenden Punkten einer Spalte muss sich um mehr als diesen Wert nach außen bewegen (horizontaler Abstand vom Sensor); Wände und Masten erfüllen das nicht. Standardwert gemessen auf sim:crane_yard: gleiche Kandidaten-Präzision von -0.05 bis 0.02 m, darüber sinkt der Recall (bei einem nach unten geneigten Sensor rücken die Nahbereichsringe nur etwa 5 cm vor).</translation>
     </message>
     <message>
@@ -1710,7 +2170,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Spaltenbreite</translation>
     </message>
     <message>
-        <source>Azimuth width of a firing column; 0 takes the scan's own azimuth step (median spacing of the fullest ring).</source>
+        <source>Azimuth width of a firing column; 0 takes the scan&apos;s own azimuth step (median spacing of the fullest ring).</source>
         <translation>Azimutbreite einer Messspalte; 0 übernimmt die Azimutschrittweite des Scans (Medianabstand des vollsten Rings).</translation>
     </message>
     <message>
@@ -1734,7 +2194,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>RANSAC-Inlier-Anteil</translation>
     </message>
     <message>
-        <source>RANSAC stops early once this fraction of the candidates lies on one plane. Default 0.9, just below the candidates' ground share on sim:crane_yard.</source>
+        <source>RANSAC stops early once this fraction of the candidates lies on one plane. Default 0.9, just below the candidates&apos; ground share on sim:crane_yard.</source>
         <translation>RANSAC bricht vorzeitig ab, sobald dieser Anteil der Kandidaten auf einer Ebene liegt. Standardwert 0.9, knapp unter dem Bodenanteil der Kandidaten auf sim:crane_yard.</translation>
     </message>
     <message>
@@ -1822,7 +2282,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>RANSAC-Inlier-Abstand der Bodenebene (Veröffentlichung: d_gmin).</translation>
     </message>
     <message>
-        <source>Maximum RANSAC iterations (800 as in the authors' published node); the fast variant stops early once 99.9 % confidence is reached.</source>
+        <source>Maximum RANSAC iterations (800 as in the authors&apos; published node); the fast variant stops early once 99.9 % confidence is reached.</source>
         <translation>Maximale RANSAC-Iterationen (800 wie im veröffentlichten Node der Autoren); die schnelle Variante bricht vorzeitig ab, sobald 99.9 % Konfidenz erreicht sind.</translation>
     </message>
     <message>
@@ -1830,7 +2290,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Maximale Bodenneigung</translation>
     </message>
     <message>
-        <source>A plane whose normal is farther than this from the sensor's z axis is not ground (the mount tilts about 26 degrees): the frame then has no ground.</source>
+        <source>A plane whose normal is farther than this from the sensor&apos;s z axis is not ground (the mount tilts about 26 degrees): the frame then has no ground.</source>
         <translation>Eine Ebene, deren Normale stärker als dieser Wert von der z-Achse des Sensors abweicht, ist kein Boden (die Halterung ist um etwa 26 Grad geneigt): der Frame hat dann keinen Boden.</translation>
     </message>
     <message>
@@ -1962,7 +2422,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Box x Minimum</translation>
     </message>
     <message>
-        <source>PassThrough keeps points with x above this (sensor frame). Default 0 m: only what is ahead (the URG-04LX's 240-degree fan also sees the wall behind).</source>
+        <source>PassThrough keeps points with x above this (sensor frame). Default 0 m: only what is ahead (the URG-04LX&apos;s 240-degree fan also sees the wall behind).</source>
         <translation>PassThrough behält Punkte mit x oberhalb dieses Werts (Sensorkoordinaten). Standardwert 0 m: nur was voraus liegt (der 240-Grad-Fächer des URG-04LX erfasst auch die Wand dahinter).</translation>
     </message>
     <message>
@@ -1974,7 +2434,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Box x Maximum</translation>
     </message>
     <message>
-        <source>PassThrough keeps points with x below this (sensor frame). Default 4 m, the URG-04LX's range.</source>
+        <source>PassThrough keeps points with x below this (sensor frame). Default 4 m, the URG-04LX&apos;s range.</source>
         <translation>PassThrough behält Punkte mit x unterhalb dieses Werts (Sensorkoordinaten). Standardwert 4 m, die Reichweite des URG-04LX.</translation>
     </message>
     <message>
@@ -2034,7 +2494,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Normalenachse des Fußbodens</translation>
     </message>
     <message>
-        <source>The floor's normal must lie within eps_angle of this sensor axis (SACMODEL_PERPENDICULAR_PLANE: a plane parallel to the ground).</source>
+        <source>The floor&apos;s normal must lie within eps_angle of this sensor axis (SACMODEL_PERPENDICULAR_PLANE: a plane parallel to the ground).</source>
         <translation>Die Normale des Fußbodens muss höchstens eps_angle von dieser Sensorachse abweichen (SACMODEL_PERPENDICULAR_PLANE: eine zum Boden parallele Ebene).</translation>
     </message>
     <message>
@@ -2050,7 +2510,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Abstandsschwellenwert des Fußbodens</translation>
     </message>
     <message>
-        <source>Maximum distance of a floor point from the RANSAC plane. Default 0.02 m, twice the URG-04LX's 1 cm range noise.</source>
+        <source>Maximum distance of a floor point from the RANSAC plane. Default 0.02 m, twice the URG-04LX&apos;s 1 cm range noise.</source>
         <translation>Maximaler Abstand eines Fußbodenpunkts von der RANSAC-Ebene. Standardwert 0.02 m, das Doppelte des Entfernungsrauschens von 1 cm des URG-04LX.</translation>
     </message>
     <message>
@@ -2066,7 +2526,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Nächste Punkte</translation>
     </message>
     <message>
-        <source>The median of this many off-floor points nearest to the sensor is the object's position.</source>
+        <source>The median of this many off-floor points nearest to the sensor is the object&apos;s position.</source>
         <translation>Der Median dieser Anzahl dem Sensor nächstgelegener Punkte außerhalb des Fußbodens ist die Position des Objekts.</translation>
     </message>
     <message>
@@ -2078,7 +2538,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Höhenbezug</translation>
     </message>
     <message>
-        <source>terrain: height above the lowest point of the point's terrain cell; absolute: the frame's z (origin included).</source>
+        <source>terrain: height above the lowest point of the point&apos;s terrain cell; absolute: the frame&apos;s z (origin included).</source>
         <translation>terrain: Höhe über dem tiefsten Punkt der Geländezelle des Punkts; absolute: die z-Koordinate des Frames (einschließlich Ursprung).</translation>
     </message>
     <message>
@@ -2114,7 +2574,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Höhenschichten</translation>
     </message>
     <message>
-        <source>k-means of the band's heights into this many layers, one Hough transform each.</source>
+        <source>k-means of the band&apos;s heights into this many layers, one Hough transform each.</source>
         <translation>k-Means der Höhen im Band in diese Anzahl von Schichten, je eine Hough-Transformation.</translation>
     </message>
     <message>
@@ -2162,7 +2622,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Subsampling-Voxel</translation>
     </message>
     <message>
-        <source>Uniform subsampling: one point (the one nearest the centre) per cubic voxel of this size; every point takes its voxel's decision. Default 0.5 m, measured on sim:powerline with k: F1 0.981 (0.25 m with k 20: 0.975 at 8x the time).</source>
+        <source>Uniform subsampling: one point (the one nearest the centre) per cubic voxel of this size; every point takes its voxel&apos;s decision. Default 0.5 m, measured on sim:powerline with k: F1 0.981 (0.25 m with k 20: 0.975 at 8x the time).</source>
         <translation>Gleichmäßiges Subsampling: ein Punkt (der dem Zentrum nächste) je kubischem Voxel dieser Größe; jeder Punkt übernimmt die Entscheidung seines Voxels. Standardwert 0.5 m, gemessen auf sim:powerline mit k: F1 0.981 (0.25 m mit k 20: 0.975 bei 8-facher Laufzeit).</translation>
     </message>
     <message>
@@ -2186,7 +2646,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Linearitätsschwellenwert</translation>
     </message>
     <message>
-        <source>A point is power line when (λ1 − λ2) / λ1 of its neighbourhood exceeds this (the paper's 0.79).</source>
+        <source>A point is power line when (λ1 − λ2) / λ1 of its neighbourhood exceeds this (the paper&apos;s 0.79).</source>
         <translation>Ein Punkt ist Freileitung, wenn (λ1 − λ2) / λ1 seiner Nachbarschaft diesen Wert übersteigt (0.79 in der Veröffentlichung).</translation>
     </message>
     <message>
@@ -2197,83 +2657,374 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>RANSAC iterations. Default 1000: the plane is found well before on sim:powerline.</source>
         <translation>RANSAC-Iterationen. Standardwert 1000: die Ebene wird auf sim:powerline weit vorher gefunden.</translation>
     </message>
+    <message>
+        <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation type="unfinished">Sensor</translation>
+    </message>
+    <message>
+        <source>Level on the ground plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum tilt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Outer radius of the last zone; farther points are left unlabeled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 1 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 2 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 3 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 3 (it runs to max_range).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowest points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane refits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elevation margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grade allowance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Object share above an arc</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reflection depth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::ParameterRow</name>
+    <message>
+        <source>Actions for this parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset to Default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range %1 to %2%3, step %4; default %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The slider moves on a log scale.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arrow keys and the wheel on the slider move one step.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Parameters</name>
     <message>
-        <source>parameter '%1' is not set</source>
-        <translation>Parameter '%1' ist nicht gesetzt</translation>
+        <source>parameter &apos;%1&apos; is not set</source>
+        <translation>Parameter &apos;%1&apos; ist nicht gesetzt</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a number</source>
-        <translation>Parameter '%1' ist keine Zahl</translation>
+        <source>parameter &apos;%1&apos; is not a number</source>
+        <translation>Parameter &apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>parameter '%1' is not an integer</source>
-        <translation>Parameter '%1' ist keine ganze Zahl</translation>
+        <source>parameter &apos;%1&apos; is not an integer</source>
+        <translation>Parameter &apos;%1&apos; ist keine ganze Zahl</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a boolean</source>
-        <translation>Parameter '%1' ist kein Wahrheitswert</translation>
+        <source>parameter &apos;%1&apos; is not a boolean</source>
+        <translation>Parameter &apos;%1&apos; ist kein Wahrheitswert</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a choice</source>
-        <translation>Parameter '%1' ist keine Auswahl</translation>
+        <source>parameter &apos;%1&apos; is not a choice</source>
+        <translation>Parameter &apos;%1&apos; ist keine Auswahl</translation>
     </message>
     <message>
-        <source>unknown parameter '%1' (known: %2)</source>
-        <translation>unbekannter Parameter '%1' (bekannt: %2)</translation>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not a number</source>
-        <translation>Parameter '%1': '%2' ist keine Zahl</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not a number</source>
+        <translation>Parameter &apos;%1&apos;: &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not an integer</source>
-        <translation>Parameter '%1': '%2' ist keine ganze Zahl</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not an integer</source>
+        <translation>Parameter &apos;%1&apos;: &apos;%2&apos; ist keine ganze Zahl</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not true or false</source>
-        <translation>Parameter '%1': '%2' ist weder true noch false</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not true or false</source>
+        <translation>Parameter &apos;%1&apos;: &apos;%2&apos; ist weder true noch false</translation>
     </message>
     <message>
-        <source>parameter '%1' must be a number</source>
-        <translation>Parameter '%1' muss eine Zahl sein</translation>
+        <source>parameter &apos;%1&apos; must be a number</source>
+        <translation>Parameter &apos;%1&apos; muss eine Zahl sein</translation>
     </message>
     <message>
-        <source>parameter '%1' = %2 is out of range %3</source>
-        <translation>Parameter '%1' = %2 liegt außerhalb des Bereichs %3</translation>
+        <source>parameter &apos;%1&apos; = %2 is out of range %3</source>
+        <translation>Parameter &apos;%1&apos; = %2 liegt außerhalb des Bereichs %3</translation>
     </message>
     <message>
-        <source>parameter '%1' must be an integer</source>
-        <translation>Parameter '%1' muss eine ganze Zahl sein</translation>
+        <source>parameter &apos;%1&apos; must be an integer</source>
+        <translation>Parameter &apos;%1&apos; muss eine ganze Zahl sein</translation>
     </message>
     <message>
-        <source>parameter '%1' must be true or false</source>
-        <translation>Parameter '%1' muss true oder false sein</translation>
+        <source>parameter &apos;%1&apos; must be true or false</source>
+        <translation>Parameter &apos;%1&apos; muss true oder false sein</translation>
     </message>
     <message>
-        <source>parameter '%1' = '%2' is not one of: %3</source>
-        <translation>Parameter '%1' = '%2' ist keiner von: %3</translation>
+        <source>parameter &apos;%1&apos; = &apos;%2&apos; is not one of: %3</source>
+        <translation>Parameter &apos;%1&apos; = &apos;%2&apos; ist keiner von: %3</translation>
     </message>
     <message>
-        <source>--set expects key=value, got '%1'</source>
-        <translation>--set erwartet key=value, erhalten: '%1'</translation>
+        <source>--set expects key=value, got &apos;%1&apos;</source>
+        <translation>--set erwartet key=value, erhalten: &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
     <name>lb::Pcd</name>
     <message>
-        <source>header line %1: %2 '%3' is not a valid count</source>
-        <translation>Kopfzeile %1: %2 '%3' ist keine gültige Anzahl</translation>
+        <source>header line %1: %2 &apos;%3&apos; is not a valid count</source>
+        <translation>Kopfzeile %1: %2 &apos;%3&apos; ist keine gültige Anzahl</translation>
     </message>
     <message>
         <source>empty file</source>
         <translation>leere Datei</translation>
     </message>
     <message>
-        <source>not a PCD file (expected a VERSION or FIELDS header line, found '%1')</source>
-        <translation>keine PCD-Datei (Kopfzeile VERSION oder FIELDS erwartet, gefunden: '%1')</translation>
+        <source>not a PCD file (expected a VERSION or FIELDS header line, found &apos;%1&apos;)</source>
+        <translation>keine PCD-Datei (Kopfzeile VERSION oder FIELDS erwartet, gefunden: &apos;%1&apos;)</translation>
     </message>
     <message>
         <source>header line %1: WIDTH needs one value</source>
@@ -2296,12 +3047,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Kopfzeile %1: DATA benötigt ascii, binary oder binary_compressed</translation>
     </message>
     <message>
-        <source>header line %1: unknown DATA '%2' (expected ascii, binary or binary_compressed)</source>
-        <translation>Kopfzeile %1: unbekanntes DATA '%2' (erwartet: ascii, binary oder binary_compressed)</translation>
+        <source>header line %1: unknown DATA &apos;%2&apos; (expected ascii, binary or binary_compressed)</source>
+        <translation>Kopfzeile %1: unbekanntes DATA &apos;%2&apos; (erwartet: ascii, binary oder binary_compressed)</translation>
     </message>
     <message>
-        <source>header line %1: unknown header entry '%2'</source>
-        <translation>Kopfzeile %1: unbekannter Header-Eintrag '%2'</translation>
+        <source>header line %1: unknown header entry &apos;%2&apos;</source>
+        <translation>Kopfzeile %1: unbekannter Header-Eintrag &apos;%2&apos;</translation>
     </message>
     <message>
         <source>no DATA line: the header is truncated or this is not a PCD file</source>
@@ -2324,16 +3075,16 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>COUNT hat %1 Einträge für %2 FIELDS</translation>
     </message>
     <message>
-        <source>field '%1' has unknown TYPE '%2' (expected I, U or F)</source>
-        <translation>Feld '%1' hat unbekannten TYPE '%2' (erwartet: I, U oder F)</translation>
+        <source>field &apos;%1&apos; has unknown TYPE &apos;%2&apos; (expected I, U or F)</source>
+        <translation>Feld &apos;%1&apos; hat unbekannten TYPE &apos;%2&apos; (erwartet: I, U oder F)</translation>
     </message>
     <message>
-        <source>field '%1' has TYPE %2 with SIZE %3, which is not supported (I and U take 1, 2, 4 or 8 bytes, F takes 4 or 8)</source>
-        <translation>Feld '%1' hat TYPE %2 mit SIZE %3, was nicht unterstützt wird (I und U belegen 1, 2, 4 oder 8 Bytes, F belegt 4 oder 8)</translation>
+        <source>field &apos;%1&apos; has TYPE %2 with SIZE %3, which is not supported (I and U take 1, 2, 4 or 8 bytes, F takes 4 or 8)</source>
+        <translation>Feld &apos;%1&apos; hat TYPE %2 mit SIZE %3, was nicht unterstützt wird (I und U belegen 1, 2, 4 oder 8 Bytes, F belegt 4 oder 8)</translation>
     </message>
     <message>
-        <source>field '%1' has an invalid COUNT '%2'</source>
-        <translation>Feld '%1' hat ein ungültiges COUNT '%2'</translation>
+        <source>field &apos;%1&apos; has an invalid COUNT &apos;%2&apos;</source>
+        <translation>Feld &apos;%1&apos; hat ein ungültiges COUNT &apos;%2&apos;</translation>
     </message>
     <message>
         <source>the header has neither WIDTH nor POINTS</source>
@@ -2384,8 +3135,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Punkt %1: %2 Werte, erwartet %3</translation>
     </message>
     <message>
-        <source>point %1: '%2' is not a number</source>
-        <translation>Punkt %1: '%2' ist keine Zahl</translation>
+        <source>point %1: &apos;%2&apos; is not a number</source>
+        <translation>Punkt %1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>truncated: the file ends after %1 of %2 points</source>
@@ -2397,6 +3148,45 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
 </context>
 <context>
+    <name>lb::PlaybackController</name>
+    <message>
+        <source>&amp;Play / Pause</source>
+        <translation type="unfinished">&amp;Abspielen / Pause</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation type="unfinished">&amp;Nächster Frame</translation>
+    </message>
+    <message>
+        <source>Ctrl+Right</source>
+        <translation type="unfinished">Ctrl+Right</translation>
+    </message>
+    <message>
+        <source>P&amp;revious Frame</source>
+        <translation type="unfinished">&amp;Vorheriger Frame</translation>
+    </message>
+    <message>
+        <source>Ctrl+Left</source>
+        <translation type="unfinished">Ctrl+Left</translation>
+    </message>
+    <message>
+        <source>&amp;First Frame</source>
+        <translation type="unfinished">&amp;Erster Frame</translation>
+    </message>
+    <message>
+        <source>Ctrl+Home</source>
+        <translation type="unfinished">Ctrl+Home</translation>
+    </message>
+    <message>
+        <source>&amp;Last Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+End</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::PlotsPanel</name>
     <message>
         <source>Stage times</source>
@@ -2405,13 +3195,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>TP / FN / FP per frame</source>
         <translation>TP / FN / FP je Frame</translation>
-    </message>
-    <message numerus="yes">
-        <source>Stage times over %n frame(s)</source>
-        <translation>
-            <numerusform>Laufzeiten der Stufen über %n Frame</numerusform>
-            <numerusform>Laufzeiten der Stufen über %n Frames</numerusform>
-        </translation>
     </message>
     <message>
         <source>ms</source>
@@ -2461,13 +3244,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>region of %1+ channels (not applied)</source>
         <translation>Bereich mit %1+ Kanälen (nicht angewendet)</translation>
     </message>
-    <message numerus="yes">
-        <source>Objects over %n frame(s)</source>
-        <translation>
-            <numerusform>Objekte über %n Frame</numerusform>
-            <numerusform>Objekte über %n Frames</numerusform>
-        </translation>
-    </message>
     <message>
         <source>x in the sensor frame (m)</source>
         <translation>x im Sensorsystem (m)</translation>
@@ -2488,6 +3264,10 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>sensor</source>
         <translation>Sensor</translation>
     </message>
+    <message>
+        <source> — boxes left to right: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Plugin</name>
@@ -2504,10 +3284,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Bodenebene (RANSAC)</translation>
     </message>
     <message>
-        <source>The ground step of the idler and nearest-obstacle papers: PCL SACSegmentation with SACMODEL_PLANE (or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground.</source>
-        <translation>Der Bodenschritt der Veröffentlichungen zu Tragrollenstationen und zum nächsten Hindernis: PCL SACSegmentation mit SACMODEL_PLANE (oder SACMODEL_PERPENDICULAR_PLANE, wenn eine Achse angegeben ist); die Inlier der Ebene sind Boden.</translation>
-    </message>
-    <message>
         <source>Ground by height threshold</source>
         <translation>Boden per Höhenschwellenwert</translation>
     </message>
@@ -2520,15 +3296,11 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Boden per Skalarprodukten der Messspalten</translation>
     </message>
     <message>
-        <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers (Velodyne VLP-16, HDL-32E, VLP-32C, or the simulator). Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation>Algorithmus 1 der Veröffentlichung zur Bodenfilterung für Ladekrane (Echtzeit-Bodenfilterung auf dünnen LIDAR-Daten). Jede Messspalte (ein Punkt je Ring bei einem Azimut) wird auf ihre vertikale Ebene projiziert (horizontaler Abstand nach außen, Höhe) und vom untersten Ring aus nach außen durchlaufen: Einheitsvektoren aufeinanderfolgender Punkte, deren Skalarprodukte in einem Speicher von drei gehalten werden; solange die Summe threshold_val übersteigt und jeder Schritt sich um mehr als x_thresh nach außen bewegt, sind die Punkte Boden, andernfalls bricht der Durchlauf ab. Nach der vollen Umdrehung wird eine RANSAC-Ebene (num_iter, thresh_dist, vorzeitiger Abbruch bei inlier_ratio) an die Kandidaten angepasst; jeder Punkt innerhalb von thresh_dist ist Boden (ransac_scope all) oder nur die Kandidaten auf ihr (candidates). Benötigt Ringnummern (Velodyne VLP-16, HDL-32E, VLP-32C oder der Simulator). Standardwerte, die die Veröffentlichung nicht angibt, wurden auf sim:crane_yard gemessen (siehe README, Plugins).</translation>
-    </message>
-    <message>
         <source>Ground plane fitting (Zermas et al.)</source>
         <translation>Bodenebenen-Anpassung (Zermas et al.)</translation>
     </message>
     <message>
-        <source>Ground plane fitting of Zermas, Izzat and Papanikolopoulos (ICRA 2017), the comparator [7] of the loader-crane paper. The cloud is cut into n_segs segments along x (equal point counts); in each, the lowest point representative (LPR) is the mean height of the n_lpr lowest points, the initial seeds are the points below LPR + th_seeds, and n_iter times a plane is fitted to the current ground (least squares: normal = smallest eigenvector of the covariance) and the ground becomes every point of the segment whose distance from the plane is below th_dist. Defaults are the paper's (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</source>
+        <source>Ground plane fitting of Zermas, Izzat and Papanikolopoulos (ICRA 2017), the comparator [7] of the loader-crane paper. The cloud is cut into n_segs segments along x (equal point counts); in each, the lowest point representative (LPR) is the mean height of the n_lpr lowest points, the initial seeds are the points below LPR + th_seeds, and n_iter times a plane is fitted to the current ground (least squares: normal = smallest eigenvector of the covariance) and the ground becomes every point of the segment whose distance from the plane is below th_dist. Defaults are the paper&apos;s (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</source>
         <translation>Bodenebenen-Anpassung nach Zermas, Izzat und Papanikolopoulos (ICRA 2017), das Vergleichsverfahren [7] der Veröffentlichung zu Ladekranen. Die Punktwolke wird entlang x in n_segs Segmente zerlegt (gleiche Punktanzahl); in jedem ist der niedrigste Punktrepräsentant (LPR) die mittlere Höhe der n_lpr niedrigsten Punkte, die anfänglichen Startpunkte sind die Punkte unterhalb von LPR + th_seeds, und n_iter-mal wird eine Ebene an den aktuellen Boden angepasst (kleinste Quadrate: Normale = kleinster Eigenvektor der Kovarianz), und Boden wird jeder Punkt des Segments, dessen Abstand von der Ebene unter th_dist liegt. Die Standardwerte stammen aus der Veröffentlichung (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</translation>
     </message>
     <message>
@@ -2536,15 +3308,15 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Tragrollenstationen (Dichtehistogramme)</translation>
     </message>
     <message>
-        <source>Jakubiak and Delicat, 'Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot' (Appl. Sci. 2024): crop and RANSAC ground alignment, density histograms H_XY (local maxima along X) and H_YZ (elongated cells) with their set difference, Euclidean clustering and a dimension classifier; one idler_support object per accepted cluster. Two implementations behind 'variant': 'faithful' uses PCL as the paper did, 'fast' our own grids and an early-exit RANSAC (same objects within 5 cm, see README).</source>
-        <translation>Jakubiak und Delicat, 'Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot' (Appl. Sci. 2024): Zuschneiden und RANSAC-Bodenausrichtung, Dichtehistogramme H_XY (lokale Maxima entlang X) und H_YZ (längliche Zellen) mit ihrer Mengendifferenz, euklidisches Clustering und ein Abmessungsklassifikator; ein idler_support-Objekt je akzeptiertem Cluster. Zwei Implementierungen hinter 'variant': 'faithful' verwendet PCL wie die Veröffentlichung, 'fast' eigene Raster und ein RANSAC mit vorzeitigem Abbruch (gleiche Objekte innerhalb von 5 cm, siehe README).</translation>
+        <source>Jakubiak and Delicat, &apos;Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot&apos; (Appl. Sci. 2024): crop and RANSAC ground alignment, density histograms H_XY (local maxima along X) and H_YZ (elongated cells) with their set difference, Euclidean clustering and a dimension classifier; one idler_support object per accepted cluster. Two implementations behind &apos;variant&apos;: &apos;faithful&apos; uses PCL as the paper did, &apos;fast&apos; our own grids and an early-exit RANSAC (same objects within 5 cm, see README).</source>
+        <translation>Jakubiak und Delicat, &apos;Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot&apos; (Appl. Sci. 2024): Zuschneiden und RANSAC-Bodenausrichtung, Dichtehistogramme H_XY (lokale Maxima entlang X) und H_YZ (längliche Zellen) mit ihrer Mengendifferenz, euklidisches Clustering und ein Abmessungsklassifikator; ein idler_support-Objekt je akzeptiertem Cluster. Zwei Implementierungen hinter &apos;variant&apos;: &apos;faithful&apos; verwendet PCL wie die Veröffentlichung, &apos;fast&apos; eigene Raster und ein RANSAC mit vorzeitigem Abbruch (gleiche Objekte innerhalb von 5 cm, siehe README).</translation>
     </message>
     <message>
         <source>Nearest object (median of the nearest points)</source>
         <translation>Nächstes Objekt (Median der nächsten Punkte)</translation>
     </message>
     <message>
-        <source>The nearest-object localisation paper's pipeline, with PCL as the paper used it: a PassThrough box, StatisticalOutlierRemoval (mean_k, std_mul), a RANSAC floor parallel to the ground (SACMODEL_PERPENDICULAR_PLANE about axis within eps_angle), a kd-tree of the off-floor points and the median of the k_nearest (25) points nearest to the sensor: one obstacle object (box = bounds of those points) and the scalar distance (from the sensor to the median, metres; distance_xy horizontally). Values the paper does not give were measured on sim:room (see README, Plugins).</source>
+        <source>The nearest-object localisation paper&apos;s pipeline, with PCL as the paper used it: a PassThrough box, StatisticalOutlierRemoval (mean_k, std_mul), a RANSAC floor parallel to the ground (SACMODEL_PERPENDICULAR_PLANE about axis within eps_angle), a kd-tree of the off-floor points and the median of the k_nearest (25) points nearest to the sensor: one obstacle object (box = bounds of those points) and the scalar distance (from the sensor to the median, metres; distance_xy horizontally). Values the paper does not give were measured on sim:room (see README, Plugins).</source>
         <translation>Die Pipeline der Veröffentlichung zur Lokalisierung des nächsten Objekts, mit PCL wie in der Veröffentlichung: eine PassThrough-Box, StatisticalOutlierRemoval (mean_k, std_mul), ein RANSAC-Fußboden parallel zum Boden (SACMODEL_PERPENDICULAR_PLANE um axis innerhalb von eps_angle), ein kd-Baum der Punkte außerhalb des Fußbodens und der Median der k_nearest (25) dem Sensor nächstgelegenen Punkte: ein Hindernisobjekt (Box = Begrenzung dieser Punkte) und der Skalar distance (vom Sensor zum Median, Meter; distance_xy horizontal). Werte, die die Veröffentlichung nicht angibt, wurden auf sim:room gemessen (siehe README, Plugins).</translation>
     </message>
     <message>
@@ -2571,6 +3343,22 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>Terrain slope of the airborne power-line paper: a RANSAC plane ax+by+cz+d=0 (PCL SACMODEL_PLANE) is fitted to the scan; the slope angle θ = arccos(|c| / ‖(a,b,c)‖) is reported as the scalar slope_deg and the plane as an overlay. Plane inliers are ground, every other point is other. The distance threshold and iteration count, which the paper does not give, were measured on sim:powerline (see README, Plugins).</source>
         <translation>Geländeneigung aus der Veröffentlichung zu luftgestützter Freileitungserkennung: eine RANSAC-Ebene ax+by+cz+d=0 (PCL SACMODEL_PLANE) wird an den Scan angepasst; der Neigungswinkel θ = arccos(|c| / ‖(a,b,c)‖) wird als Skalar slope_deg und die Ebene als Überlagerung ausgegeben. Inlier der Ebene sind Boden, alle anderen Punkte sind sonstige. Abstandsschwellenwert und Iterationsanzahl, die die Veröffentlichung nicht angibt, wurden auf sim:powerline gemessen (siehe README, Plugins).</translation>
     </message>
+    <message>
+        <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground by concentric zones (region-wise planes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::PluginMetadata</name>
@@ -2579,8 +3367,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: Standardwert hat den falschen Typ</translation>
     </message>
     <message>
-        <source>%1: unknown type '%2'</source>
-        <translation>%1: unbekannter Typ '%2'</translation>
+        <source>%1: unknown type &apos;%2&apos;</source>
+        <translation>%1: unbekannter Typ &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: numeric parameters need min and max</source>
@@ -2591,28 +3379,52 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: min &gt; max</translation>
     </message>
     <message>
-        <source>%1: a choice needs 'choices'</source>
-        <translation>%1: eine Auswahl benötigt 'choices'</translation>
+        <source>%1: a choice needs &apos;choices&apos;</source>
+        <translation>%1: eine Auswahl benötigt &apos;choices&apos;</translation>
     </message>
     <message>
         <source>%1: default is invalid: %2</source>
         <translation>%1: Standardwert ist ungültig: %2</translation>
     </message>
     <message>
-        <source>%1: metadata key 'api' must be an integer</source>
-        <translation>%1: Metadatenschlüssel 'api' muss eine ganze Zahl sein</translation>
+        <source>%1: metadata key &apos;api&apos; must be an integer</source>
+        <translation>%1: Metadatenschlüssel &apos;api&apos; muss eine ganze Zahl sein</translation>
     </message>
     <message>
-        <source>%1: parameter '%2' appears twice</source>
-        <translation>%1: Parameter '%2' kommt doppelt vor</translation>
+        <source>%1: parameter &apos;%2&apos; appears twice</source>
+        <translation>%1: Parameter &apos;%2&apos; kommt doppelt vor</translation>
     </message>
     <message>
         <source>%1: invalid metadata JSON: %2</source>
         <translation>%1: ungültiges Metadaten-JSON: %2</translation>
     </message>
     <message>
-        <source>%1: metadata key '%2' must be a non-empty string</source>
-        <translation>%1: Metadatenschlüssel '%2' muss eine nichtleere Zeichenkette sein</translation>
+        <source>%1: metadata key &apos;%2&apos; must be a non-empty string</source>
+        <translation>%1: Metadatenschlüssel &apos;%2&apos; muss eine nichtleere Zeichenkette sein</translation>
+    </message>
+    <message>
+        <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: metadata key &apos;requires&apos; must be a list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2626,16 +3438,16 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: übersprungen: %2</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin '%2' uses API %3, this LidarBench provides API %4</source>
-        <translation>%1: übersprungen: Plugin '%2' verwendet API %3, dieses LidarBench stellt API %4 bereit</translation>
+        <source>%1: skipped: plugin &apos;%2&apos; uses API %3, this LidarBench provides API %4</source>
+        <translation>%1: übersprungen: Plugin &apos;%2&apos; verwendet API %3, dieses LidarBench stellt API %4 bereit</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin '%2' is disabled</source>
-        <translation>%1: übersprungen: Plugin '%2' ist deaktiviert</translation>
+        <source>%1: skipped: plugin &apos;%2&apos; is disabled</source>
+        <translation>%1: übersprungen: Plugin &apos;%2&apos; ist deaktiviert</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin id '%2' is already provided by %3</source>
-        <translation>%1: übersprungen: Plugin-ID '%2' wird bereits von %3 bereitgestellt</translation>
+        <source>%1: skipped: plugin id &apos;%2&apos; is already provided by %3</source>
+        <translation>%1: übersprungen: Plugin-ID &apos;%2&apos; wird bereits von %3 bereitgestellt</translation>
     </message>
     <message>
         <source>%1: skipped: cannot load: %2</source>
@@ -2654,12 +3466,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: übersprungen: sein Konstruktor hat eine Ausnahme ausgelöst</translation>
     </message>
     <message>
-        <source>unknown algorithm '%1' (available: %2)</source>
-        <translation>unbekannter Algorithmus '%1' (verfügbar: %2)</translation>
+        <source>unknown algorithm &apos;%1&apos; (available: %2)</source>
+        <translation>unbekannter Algorithmus &apos;%1&apos; (verfügbar: %2)</translation>
     </message>
     <message>
-        <source>algorithm '%1' could not be created: %2</source>
-        <translation>Algorithmus '%1' konnte nicht erstellt werden: %2</translation>
+        <source>algorithm &apos;%1&apos; could not be created: %2</source>
+        <translation>Algorithmus &apos;%1&apos; konnte nicht erstellt werden: %2</translation>
     </message>
 </context>
 <context>
@@ -2669,95 +3481,95 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>leere Datei</translation>
     </message>
     <message>
-        <source>not a PLY file (the first line must be 'ply')</source>
-        <translation>keine PLY-Datei (die erste Zeile muss 'ply' lauten)</translation>
+        <source>not a PLY file (the first line must be &apos;ply&apos;)</source>
+        <translation>keine PLY-Datei (die erste Zeile muss &apos;ply&apos; lauten)</translation>
     </message>
     <message>
-        <source>header line %1: 'format' needs a type and a version</source>
-        <translation>Kopfzeile %1: 'format' benötigt einen Typ und eine Version</translation>
+        <source>header line %1: &apos;format&apos; needs a type and a version</source>
+        <translation>Kopfzeile %1: &apos;format&apos; benötigt einen Typ und eine Version</translation>
     </message>
     <message>
-        <source>header line %1: unknown format '%2'</source>
-        <translation>Kopfzeile %1: unbekanntes Format '%2'</translation>
+        <source>header line %1: unknown format &apos;%2&apos;</source>
+        <translation>Kopfzeile %1: unbekanntes Format &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>header line %1: 'element' needs a name and a count</source>
-        <translation>Kopfzeile %1: 'element' benötigt einen Namen und eine Anzahl</translation>
+        <source>header line %1: &apos;element&apos; needs a name and a count</source>
+        <translation>Kopfzeile %1: &apos;element&apos; benötigt einen Namen und eine Anzahl</translation>
     </message>
     <message>
-        <source>header line %1: element '%2' has an invalid count '%3'</source>
-        <translation>Kopfzeile %1: Element '%2' hat eine ungültige Anzahl '%3'</translation>
+        <source>header line %1: element &apos;%2&apos; has an invalid count &apos;%3&apos;</source>
+        <translation>Kopfzeile %1: Element &apos;%2&apos; hat eine ungültige Anzahl &apos;%3&apos;</translation>
     </message>
     <message>
-        <source>header line %1: 'property' before any 'element'</source>
-        <translation>Kopfzeile %1: 'property' vor jedem 'element'</translation>
+        <source>header line %1: &apos;property&apos; before any &apos;element&apos;</source>
+        <translation>Kopfzeile %1: &apos;property&apos; vor jedem &apos;element&apos;</translation>
     </message>
     <message>
-        <source>header line %1: list count type '%2' must be an integer type</source>
-        <translation>Kopfzeile %1: der Listenanzahl-Typ '%2' muss ein Ganzzahltyp sein</translation>
+        <source>header line %1: list count type &apos;%2&apos; must be an integer type</source>
+        <translation>Kopfzeile %1: der Listenanzahl-Typ &apos;%2&apos; muss ein Ganzzahltyp sein</translation>
     </message>
     <message>
-        <source>header line %1: unknown property type '%2'</source>
-        <translation>Kopfzeile %1: unbekannter Property-Typ '%2'</translation>
+        <source>header line %1: unknown property type &apos;%2&apos;</source>
+        <translation>Kopfzeile %1: unbekannter Property-Typ &apos;%2&apos;</translation>
     </message>
     <message>
         <source>header line %1: malformed property line</source>
         <translation>Kopfzeile %1: fehlerhafte property-Zeile</translation>
     </message>
     <message>
-        <source>header line %1: unknown header keyword '%2'</source>
-        <translation>Kopfzeile %1: unbekanntes Header-Schlüsselwort '%2'</translation>
+        <source>header line %1: unknown header keyword &apos;%2&apos;</source>
+        <translation>Kopfzeile %1: unbekanntes Header-Schlüsselwort &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>no 'end_header': the header is truncated</source>
-        <translation>kein 'end_header': der Header ist abgeschnitten</translation>
+        <source>no &apos;end_header&apos;: the header is truncated</source>
+        <translation>kein &apos;end_header&apos;: der Header ist abgeschnitten</translation>
     </message>
     <message>
-        <source>the header has no 'format' line</source>
-        <translation>der Header hat keine 'format'-Zeile</translation>
+        <source>the header has no &apos;format&apos; line</source>
+        <translation>der Header hat keine &apos;format&apos;-Zeile</translation>
     </message>
     <message>
-        <source>truncated: element '%1' announces %2 items of at least %3 bytes but only %4 bytes remain</source>
-        <translation>abgeschnitten: Element '%1' kündigt %2 Einträge zu mindestens %3 Bytes an, es verbleiben aber nur %4 Bytes</translation>
+        <source>truncated: element &apos;%1&apos; announces %2 items of at least %3 bytes but only %4 bytes remain</source>
+        <translation>abgeschnitten: Element &apos;%1&apos; kündigt %2 Einträge zu mindestens %3 Bytes an, es verbleiben aber nur %4 Bytes</translation>
     </message>
     <message>
-        <source>element '%1': negative list length</source>
-        <translation>Element '%1': negative Listenlänge</translation>
+        <source>element &apos;%1&apos;: negative list length</source>
+        <translation>Element &apos;%1&apos;: negative Listenlänge</translation>
     </message>
     <message>
-        <source>truncated inside element '%1'</source>
-        <translation>abgeschnitten innerhalb von Element '%1'</translation>
+        <source>truncated inside element &apos;%1&apos;</source>
+        <translation>abgeschnitten innerhalb von Element &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>truncated: element '%1' announces %2 items but the %3 bytes of ASCII data cannot hold them</source>
-        <translation>abgeschnitten: Element '%1' kündigt %2 Einträge an, aber die %3 Bytes ASCII-Daten können sie nicht enthalten</translation>
+        <source>truncated: element &apos;%1&apos; announces %2 items but the %3 bytes of ASCII data cannot hold them</source>
+        <translation>abgeschnitten: Element &apos;%1&apos; kündigt %2 Einträge an, aber die %3 Bytes ASCII-Daten können sie nicht enthalten</translation>
     </message>
     <message>
-        <source>truncated: the file ends inside element '%1'</source>
-        <translation>abgeschnitten: die Datei endet innerhalb von Element '%1'</translation>
+        <source>truncated: the file ends inside element &apos;%1&apos;</source>
+        <translation>abgeschnitten: die Datei endet innerhalb von Element &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>line %1: '%2' is not a number</source>
-        <translation>Zeile %1: '%2' ist keine Zahl</translation>
+        <source>line %1: &apos;%2&apos; is not a number</source>
+        <translation>Zeile %1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>element '%1': invalid list length</source>
-        <translation>Element '%1': ungültige Listenlänge</translation>
+        <source>element &apos;%1&apos;: invalid list length</source>
+        <translation>Element &apos;%1&apos;: ungültige Listenlänge</translation>
     </message>
     <message>
-        <source>no 'vertex' element</source>
-        <translation>kein 'vertex'-Element</translation>
+        <source>no &apos;vertex&apos; element</source>
+        <translation>kein &apos;vertex&apos;-Element</translation>
     </message>
 </context>
 <context>
     <name>lb::Pose</name>
     <message>
-        <source>%1: expected x,y,z,roll,pitch,yaw (6 numbers), got '%2'</source>
-        <translation>%1: x,y,z,roll,pitch,yaw (6 Zahlen) erwartet, erhalten: '%2'</translation>
+        <source>%1: expected x,y,z,roll,pitch,yaw (6 numbers), got &apos;%2&apos;</source>
+        <translation>%1: x,y,z,roll,pitch,yaw (6 Zahlen) erwartet, erhalten: &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a number</source>
-        <translation>%1: '%2' ist keine Zahl</translation>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
 </context>
 <context>
@@ -2856,12 +3668,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: eine Voreinstellung ist eine Map {plugin, version, parameters}</translation>
     </message>
     <message>
-        <source>%1: preset is for plugin '%2', not '%3'</source>
-        <translation>%1: Voreinstellung gilt für Plugin '%2', nicht für '%3'</translation>
+        <source>%1: preset is for plugin &apos;%2&apos;, not &apos;%3&apos;</source>
+        <translation>%1: Voreinstellung gilt für Plugin &apos;%2&apos;, nicht für &apos;%3&apos;</translation>
     </message>
     <message>
-        <source>%1: 'parameters' must be a map key: value</source>
-        <translation>%1: 'parameters' muss eine Map key: value sein</translation>
+        <source>%1: &apos;parameters&apos; must be a map key: value</source>
+        <translation>%1: &apos;parameters&apos; muss eine Map key: value sein</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -2933,8 +3745,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
 <context>
     <name>lb::Roi</name>
     <message>
-        <source>--roi '%1': %2</source>
-        <translation>--roi '%1': %2</translation>
+        <source>--roi &apos;%1&apos;: %2</source>
+        <translation>--roi &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>expected range:MIN-MAX in metres, e.g. range:0-5</source>
@@ -2953,8 +3765,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX (6 Zahlen) erwartet, erhalten: %1</translation>
     </message>
     <message>
-        <source>'%1' is not a number</source>
-        <translation>'%1' ist keine Zahl</translation>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation>&apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>%1MIN is greater than %1MAX</source>
@@ -2973,8 +3785,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>unbekannter Bereich; range:MIN-MAX, box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX oder channels&gt;=N verwenden</translation>
     </message>
     <message>
-        <source>--channel-segment '%1': %2</source>
-        <translation>--channel-segment '%1': %2</translation>
+        <source>--channel-segment &apos;%1&apos;: %2</source>
+        <translation>--channel-segment &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>expected ZLOW,ZHIGH in metres above the ground, e.g. 0,0.7</source>
@@ -2989,8 +3801,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>ZHIGH muss größer als ZLOW sein</translation>
     </message>
     <message>
-        <source>--roi '%1': needs the sensor's laser elevations; the source does not say which sensor it is, so give --sensor NAME --pose x,y,z,roll,pitch,yaw</source>
-        <translation>--roi '%1': benötigt die Laser-Elevationswinkel des Sensors; die Quelle gibt nicht an, welcher Sensor es ist, daher --sensor NAME --pose x,y,z,roll,pitch,yaw angeben</translation>
+        <source>--roi &apos;%1&apos;: needs the sensor&apos;s laser elevations; the source does not say which sensor it is, so give --sensor NAME --pose x,y,z,roll,pitch,yaw</source>
+        <translation>--roi &apos;%1&apos;: benötigt die Laser-Elevationswinkel des Sensors; die Quelle gibt nicht an, welcher Sensor es ist, daher --sensor NAME --pose x,y,z,roll,pitch,yaw angeben</translation>
     </message>
     <message>
         <source>channel grid: empty extent or cell size &lt;= 0</source>
@@ -3000,16 +3812,35 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
 <context>
     <name>lb::Runner</name>
     <message>
-        <source>%1: algorithm '%2' failed on frame %3: %4</source>
-        <translation>%1: Algorithmus '%2' ist bei Frame %3 fehlgeschlagen: %4</translation>
+        <source>%1: algorithm &apos;%2&apos; failed on frame %3: %4</source>
+        <translation>%1: Algorithmus &apos;%2&apos; ist bei Frame %3 fehlgeschlagen: %4</translation>
     </message>
     <message>
-        <source>algorithm '%1' returned %2 point classes for a frame of %3 points</source>
-        <translation>Algorithmus '%1' hat %2 Punktklassen für einen Frame mit %3 Punkten geliefert</translation>
+        <source>algorithm &apos;%1&apos; returned %2 point classes for a frame of %3 points</source>
+        <translation>Algorithmus &apos;%1&apos; hat %2 Punktklassen für einen Frame mit %3 Punkten geliefert</translation>
     </message>
     <message>
         <source>%1: holds frames/ (a source dataset); refusing to write predictions over its labels</source>
         <translation>%1: enthält frames/ (ein Quelldatensatz); Vorhersagen werden nicht über seine Labels geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>lb::ScanStructure</name>
+    <message>
+        <source>its coordinates are relative to a survey origin, not to a sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it has too few points with a return</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the elevations of its points do not cluster into laser rings</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3026,8 +3857,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
 <context>
     <name>lb::Sensor</name>
     <message>
-        <source>--sensor: unknown sensor '%1' (known: %2)</source>
-        <translation>--sensor: unbekannter Sensor '%1' (bekannt: %2)</translation>
+        <source>--sensor: unknown sensor &apos;%1&apos; (known: %2)</source>
+        <translation>--sensor: unbekannter Sensor &apos;%1&apos; (bekannt: %2)</translation>
     </message>
 </context>
 <context>
@@ -3041,40 +3872,40 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>'%1' must be a list of three numbers</source>
-        <translation>'%1' muss eine Liste aus drei Zahlen sein</translation>
+        <source>&apos;%1&apos; must be a list of three numbers</source>
+        <translation>&apos;%1&apos; muss eine Liste aus drei Zahlen sein</translation>
     </message>
     <message>
-        <source>not a session file (no 'lidarbench_session')</source>
-        <translation>keine Sitzungsdatei (kein 'lidarbench_session')</translation>
+        <source>not a session file (no &apos;lidarbench_session&apos;)</source>
+        <translation>keine Sitzungsdatei (kein &apos;lidarbench_session&apos;)</translation>
     </message>
     <message>
-        <source>unsupported session version '%1'</source>
-        <translation>nicht unterstützte Sitzungsversion '%1'</translation>
+        <source>unsupported session version &apos;%1&apos;</source>
+        <translation>nicht unterstützte Sitzungsversion &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'parameters' must be a map</source>
-        <translation>'parameters' muss eine Map sein</translation>
+        <source>&apos;parameters&apos; must be a map</source>
+        <translation>&apos;parameters&apos; muss eine Map sein</translation>
     </message>
     <message>
-        <source>'color' must be class, intensity, height, ring, prediction or errors</source>
-        <translation>'color' muss class, intensity, height, ring, prediction oder errors sein</translation>
+        <source>&apos;color&apos; must be class, intensity, height, ring, prediction or errors</source>
+        <translation>&apos;color&apos; muss class, intensity, height, ring, prediction oder errors sein</translation>
     </message>
     <message>
-        <source>'point_size' must be a number in [1, 20]</source>
-        <translation>'point_size' muss eine Zahl in [1, 20] sein</translation>
+        <source>&apos;point_size&apos; must be a number in [1, 20]</source>
+        <translation>&apos;point_size&apos; muss eine Zahl in [1, 20] sein</translation>
     </message>
     <message>
-        <source>'view' must be a map</source>
-        <translation>'view' muss eine Map sein</translation>
+        <source>&apos;view&apos; must be a map</source>
+        <translation>&apos;view&apos; muss eine Map sein</translation>
     </message>
     <message>
-        <source>unknown key '%1'</source>
-        <translation>unbekannter Schlüssel '%1'</translation>
+        <source>unknown key &apos;%1&apos;</source>
+        <translation>unbekannter Schlüssel &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'source' is missing</source>
-        <translation>'source' fehlt</translation>
+        <source>&apos;source&apos; is missing</source>
+        <translation>&apos;source&apos; fehlt</translation>
     </message>
 </context>
 <context>
@@ -3103,8 +3934,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
 <context>
     <name>lb::Sim</name>
     <message>
-        <source>bad PLY element line '%1'</source>
-        <translation>fehlerhafte PLY-Elementzeile '%1'</translation>
+        <source>bad PLY element line &apos;%1&apos;</source>
+        <translation>fehlerhafte PLY-Elementzeile &apos;%1&apos;</translation>
     </message>
     <message>
         <source>the PLY header declares more elements than the file holds</source>
@@ -3131,8 +3962,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Mesh-Datei ist nicht lesbar oder größer als 1 GiB</translation>
     </message>
     <message>
-        <source>unknown mesh format '%1' (expected .ply, .obj or .stl)</source>
-        <translation>unbekanntes Mesh-Format '%1' (erwartet: .ply, .obj oder .stl)</translation>
+        <source>unknown mesh format &apos;%1&apos; (expected .ply, .obj or .stl)</source>
+        <translation>unbekanntes Mesh-Format &apos;%1&apos; (erwartet: .ply, .obj oder .stl)</translation>
     </message>
     <message>
         <source>cannot read the mesh: %1</source>
@@ -3171,56 +4002,48 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Embree: %1</translation>
     </message>
     <message>
-        <source>'options' must be a map of name: default or name: {default, min, max, description}</source>
-        <translation>'options' muss eine Map aus name: default oder name: {default, min, max, description} sein</translation>
+        <source>&apos;options&apos; must be a map of name: default or name: {default, min, max, description}</source>
+        <translation>&apos;options&apos; muss eine Map aus name: default oder name: {default, min, max, description} sein</translation>
     </message>
     <message>
-        <source>option names are lower-case words ([a-z][a-z0-9_]*), not '%1'</source>
-        <translation>Optionsnamen sind kleingeschriebene Wörter ([a-z][a-z0-9_]*), nicht '%1'</translation>
+        <source>option names are lower-case words ([a-z][a-z0-9_]*), not &apos;%1&apos;</source>
+        <translation>Optionsnamen sind kleingeschriebene Wörter ([a-z][a-z0-9_]*), nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'%1' is an option of every sim: source; a scene cannot redefine it</source>
-        <translation>'%1' ist eine Option jeder sim:-Quelle; eine Szene kann sie nicht neu definieren</translation>
+        <source>&apos;%1&apos; is an option of every sim: source; a scene cannot redefine it</source>
+        <translation>&apos;%1&apos; ist eine Option jeder sim:-Quelle; eine Szene kann sie nicht neu definieren</translation>
     </message>
     <message>
-        <source>option '%1' needs min ≤ default ≤ max</source>
-        <translation>Option '%1' benötigt min ≤ default ≤ max</translation>
+        <source>option &apos;%1&apos; needs min ≤ default ≤ max</source>
+        <translation>Option &apos;%1&apos; benötigt min ≤ default ≤ max</translation>
     </message>
     <message>
         <source>%1: a scene file must be a map (name, options, sensor, primitives, …)</source>
         <translation>%1: eine Szenendatei muss eine Map sein (name, options, sensor, primitives, …)</translation>
     </message>
     <message>
-        <source>missing key 'name'</source>
-        <translation>Schlüssel 'name' fehlt</translation>
+        <source>missing key &apos;name&apos;</source>
+        <translation>Schlüssel &apos;name&apos; fehlt</translation>
     </message>
     <message>
-        <source>unknown generator '%1' (expected %2)</source>
-        <translation>unbekannter Generator '%1' (erwartet: %2)</translation>
+        <source>unknown generator &apos;%1&apos; (expected %2)</source>
+        <translation>unbekannter Generator &apos;%1&apos; (erwartet: %2)</translation>
     </message>
     <message>
-        <source>'coordinates' must be sensor or world</source>
-        <translation>'coordinates' muss sensor oder world sein</translation>
+        <source>&apos;coordinates&apos; must be sensor or world</source>
+        <translation>&apos;coordinates&apos; muss sensor oder world sein</translation>
     </message>
     <message>
-        <source>%1: unknown option '%2' (options: %3)</source>
-        <translation>%1: unbekannte Option '%2' (Optionen: %3)</translation>
+        <source>%1: unknown option &apos;%2&apos; (options: %3)</source>
+        <translation>%1: unbekannte Option &apos;%2&apos; (Optionen: %3)</translation>
     </message>
     <message>
-        <source>%1: option '%2' = %3 is outside [%4, %5]</source>
-        <translation>%1: Option '%2' = %3 liegt außerhalb von [%4, %5]</translation>
+        <source>%1: option &apos;%2&apos; = %3 is outside [%4, %5]</source>
+        <translation>%1: Option &apos;%2&apos; = %3 liegt außerhalb von [%4, %5]</translation>
     </message>
     <message>
-        <source>missing key 'model' (a sensor name such as vlp16)</source>
-        <translation>Schlüssel 'model' fehlt (ein Sensorname wie vlp16)</translation>
-    </message>
-    <message>
-        <source>use either 'keyframes' or 'velocity'/'yaw_rate'</source>
-        <translation>entweder 'keyframes' oder 'velocity'/'yaw_rate' verwenden</translation>
-    </message>
-    <message>
-        <source>'keyframes' must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation>'keyframes' muss eine Liste von {t, x, y, z, roll, pitch, yaw} sein</translation>
+        <source>missing key &apos;model&apos; (a sensor name such as vlp16)</source>
+        <translation>Schlüssel &apos;model&apos; fehlt (ein Sensorname wie vlp16)</translation>
     </message>
     <message>
         <source>each keyframe must be a map {t, x, y, z, roll, pitch, yaw}</source>
@@ -3235,16 +4058,16 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: Szenendatei nicht vorhanden</translation>
     </message>
     <message>
-        <source>unknown scene '%1' (built in: %2; or a scene .yaml file)</source>
-        <translation>unbekannte Szene '%1' (eingebaut: %2; oder eine .yaml-Szenendatei)</translation>
+        <source>unknown scene &apos;%1&apos; (built in: %2; or a scene .yaml file)</source>
+        <translation>unbekannte Szene &apos;%1&apos; (eingebaut: %2; oder eine .yaml-Szenendatei)</translation>
     </message>
     <message>
         <source>%1: a scene file must be a map</source>
         <translation>%1: eine Szenendatei muss eine Map sein</translation>
     </message>
     <message>
-        <source>%1: object '%2' already has class %3</source>
-        <translation>%1: Objekt '%2' hat bereits die Klasse %3</translation>
+        <source>%1: object &apos;%2&apos; already has class %3</source>
+        <translation>%1: Objekt &apos;%2&apos; hat bereits die Klasse %3</translation>
     </message>
     <message>
         <source>%1: more than %2 objects in one scene</source>
@@ -3263,116 +4086,116 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: ein Mesh-Dreieck verweist auf Eckpunkt %2 von %3</translation>
     </message>
     <message>
-        <source>missing key '%1'</source>
-        <translation>Schlüssel '%1' fehlt</translation>
+        <source>missing key &apos;%1&apos;</source>
+        <translation>Schlüssel &apos;%1&apos; fehlt</translation>
     </message>
     <message>
-        <source>'%1' must be a map</source>
-        <translation>'%1' muss eine Map sein</translation>
+        <source>&apos;%1&apos; must be a map</source>
+        <translation>&apos;%1&apos; muss eine Map sein</translation>
     </message>
     <message>
-        <source>bad expression '%1': %2</source>
-        <translation>fehlerhafter Ausdruck '%1': %2</translation>
+        <source>bad expression &apos;%1&apos;: %2</source>
+        <translation>fehlerhafter Ausdruck &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <source>'%1' is not finite</source>
-        <translation>'%1' ist nicht endlich</translation>
+        <source>&apos;%1&apos; is not finite</source>
+        <translation>&apos;%1&apos; ist nicht endlich</translation>
     </message>
     <message>
-        <source>'%1' must be a number</source>
-        <translation>'%1' muss eine Zahl sein</translation>
+        <source>&apos;%1&apos; must be a number</source>
+        <translation>&apos;%1&apos; muss eine Zahl sein</translation>
     </message>
     <message>
-        <source>'%1' must be a finite number</source>
-        <translation>'%1' muss eine endliche Zahl sein</translation>
+        <source>&apos;%1&apos; must be a finite number</source>
+        <translation>&apos;%1&apos; muss eine endliche Zahl sein</translation>
     </message>
     <message>
-        <source>'%1' must be a number, not '%2'</source>
-        <translation>'%1' muss eine Zahl sein, nicht '%2'</translation>
+        <source>&apos;%1&apos; must be a number, not &apos;%2&apos;</source>
+        <translation>&apos;%1&apos; muss eine Zahl sein, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>'%1' must not be negative (got %2)</source>
-        <translation>'%1' darf nicht negativ sein (erhalten: %2)</translation>
+        <source>&apos;%1&apos; must not be negative (got %2)</source>
+        <translation>&apos;%1&apos; darf nicht negativ sein (erhalten: %2)</translation>
     </message>
     <message>
-        <source>'%1' must be positive (got %2)</source>
-        <translation>'%1' muss positiv sein (erhalten: %2)</translation>
+        <source>&apos;%1&apos; must be positive (got %2)</source>
+        <translation>&apos;%1&apos; muss positiv sein (erhalten: %2)</translation>
     </message>
     <message>
-        <source>'%1' must be an integer in [%2, %3]</source>
-        <translation>'%1' muss eine ganze Zahl in [%2, %3] sein</translation>
+        <source>&apos;%1&apos; must be an integer in [%2, %3]</source>
+        <translation>&apos;%1&apos; muss eine ganze Zahl in [%2, %3] sein</translation>
     </message>
     <message>
-        <source>'%1' must be a list of 3 numbers</source>
-        <translation>'%1' muss eine Liste aus 3 Zahlen sein</translation>
+        <source>&apos;%1&apos; must be a list of 3 numbers</source>
+        <translation>&apos;%1&apos; muss eine Liste aus 3 Zahlen sein</translation>
     </message>
     <message>
-        <source>'%1' must be a list of 2 numbers</source>
-        <translation>'%1' muss eine Liste aus 2 Zahlen sein</translation>
+        <source>&apos;%1&apos; must be a list of 2 numbers</source>
+        <translation>&apos;%1&apos; muss eine Liste aus 2 Zahlen sein</translation>
     </message>
     <message>
-        <source>'%1' must be a text</source>
-        <translation>'%1' muss ein Text sein</translation>
+        <source>&apos;%1&apos; must be a text</source>
+        <translation>&apos;%1&apos; muss ein Text sein</translation>
     </message>
     <message>
-        <source>'%1' must have positive components</source>
-        <translation>'%1' muss positive Komponenten haben</translation>
+        <source>&apos;%1&apos; must have positive components</source>
+        <translation>&apos;%1&apos; muss positive Komponenten haben</translation>
     </message>
     <message>
-        <source>'primitives' must be a list</source>
-        <translation>'primitives' muss eine Liste sein</translation>
+        <source>&apos;primitives&apos; must be a list</source>
+        <translation>&apos;primitives&apos; muss eine Liste sein</translation>
     </message>
     <message>
         <source>each primitive must be a map {type, class, …}</source>
         <translation>jedes Primitiv muss eine Map {type, class, …} sein</translation>
     </message>
     <message>
-        <source>a primitive needs a 'type' (box, cylinder, cone, sphere, terrain, wire, mesh)</source>
-        <translation>ein Primitiv benötigt einen 'type' (box, cylinder, cone, sphere, terrain, wire, mesh)</translation>
+        <source>a primitive needs a &apos;type&apos; (box, cylinder, cone, sphere, terrain, wire, mesh)</source>
+        <translation>ein Primitiv benötigt einen &apos;type&apos; (box, cylinder, cone, sphere, terrain, wire, mesh)</translation>
     </message>
     <message>
-        <source>a primitive needs a 'class' (a name or id of the class table)</source>
-        <translation>ein Primitiv benötigt eine 'class' (einen Namen oder eine ID aus der Klassentabelle)</translation>
+        <source>a primitive needs a &apos;class&apos; (a name or id of the class table)</source>
+        <translation>ein Primitiv benötigt eine &apos;class&apos; (einen Namen oder eine ID aus der Klassentabelle)</translation>
     </message>
     <message>
-        <source>'reflectivity' must be within 0–10</source>
-        <translation>'reflectivity' muss im Bereich 0–10 liegen</translation>
+        <source>&apos;reflectivity&apos; must be within 0–10</source>
+        <translation>&apos;reflectivity&apos; muss im Bereich 0–10 liegen</translation>
     </message>
     <message>
-        <source>'from' and 'to' must differ</source>
-        <translation>'from' und 'to' müssen verschieden sein</translation>
+        <source>&apos;from&apos; and &apos;to&apos; must differ</source>
+        <translation>&apos;from&apos; und &apos;to&apos; müssen verschieden sein</translation>
     </message>
     <message>
-        <source>'base' and 'apex' must differ</source>
-        <translation>'base' und 'apex' müssen verschieden sein</translation>
+        <source>&apos;base&apos; and &apos;apex&apos; must differ</source>
+        <translation>&apos;base&apos; und &apos;apex&apos; müssen verschieden sein</translation>
     </message>
     <message>
-        <source>'size' must have positive components</source>
-        <translation>'size' muss positive Komponenten haben</translation>
+        <source>&apos;size&apos; must have positive components</source>
+        <translation>&apos;size&apos; muss positive Komponenten haben</translation>
     </message>
     <message>
-        <source>'slope' must be within ±80 degrees</source>
-        <translation>'slope' muss im Bereich ±80 Grad liegen</translation>
+        <source>&apos;slope&apos; must be within ±80 degrees</source>
+        <translation>&apos;slope&apos; muss im Bereich ±80 Grad liegen</translation>
     </message>
     <message>
-        <source>a mesh needs a 'file' (PLY, OBJ or STL)</source>
-        <translation>ein Mesh benötigt eine 'file' (PLY, OBJ oder STL)</translation>
+        <source>a mesh needs a &apos;file&apos; (PLY, OBJ or STL)</source>
+        <translation>ein Mesh benötigt eine &apos;file&apos; (PLY, OBJ oder STL)</translation>
     </message>
     <message>
-        <source>unknown primitive type '%1' (expected box, cylinder, cone, sphere, terrain, wire or mesh)</source>
-        <translation>unbekannter Primitivtyp '%1' (erwartet: box, cylinder, cone, sphere, terrain, wire oder mesh)</translation>
+        <source>unknown primitive type &apos;%1&apos; (expected box, cylinder, cone, sphere, terrain, wire or mesh)</source>
+        <translation>unbekannter Primitivtyp &apos;%1&apos; (erwartet: box, cylinder, cone, sphere, terrain, wire oder mesh)</translation>
     </message>
     <message>
-        <source>'%1' must not be negative</source>
-        <translation>'%1' darf nicht negativ sein</translation>
+        <source>&apos;%1&apos; must not be negative</source>
+        <translation>&apos;%1&apos; darf nicht negativ sein</translation>
     </message>
     <message>
-        <source>'%1' must be positive</source>
-        <translation>'%1' muss positiv sein</translation>
+        <source>&apos;%1&apos; must be positive</source>
+        <translation>&apos;%1&apos; muss positiv sein</translation>
     </message>
     <message>
-        <source>'product_id' must be a byte (0–255 or 0x00–0xff)</source>
-        <translation>'product_id' muss ein Byte sein (0–255 oder 0x00–0xff)</translation>
+        <source>&apos;product_id&apos; must be a byte (0–255 or 0x00–0xff)</source>
+        <translation>&apos;product_id&apos; muss ein Byte sein (0–255 oder 0x00–0xff)</translation>
     </message>
     <message>
         <source>the sensor does not match the %1 packet format (%2)</source>
@@ -3419,8 +4242,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>eine Sensordatei muss eine Map sein (name, kind, …)</translation>
     </message>
     <message>
-        <source>'kind' must be spinning, servo2d or mems, not '%1'</source>
-        <translation>'kind' muss spinning, servo2d oder mems sein, nicht '%1'</translation>
+        <source>&apos;kind&apos; must be spinning, servo2d or mems, not &apos;%1&apos;</source>
+        <translation>&apos;kind&apos; muss spinning, servo2d oder mems sein, nicht &apos;%1&apos;</translation>
     </message>
     <message>
         <source>rate needs min ≤ default ≤ max ≤ 1000 Hz</source>
@@ -3431,20 +4254,20 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>range benötigt 0 ≤ min &lt; max ≤ 100000 m</translation>
     </message>
     <message>
-        <source>'dropout' is a probability (0–1)</source>
-        <translation>'dropout' ist eine Wahrscheinlichkeit (0–1)</translation>
+        <source>&apos;dropout&apos; is a probability (0–1)</source>
+        <translation>&apos;dropout&apos; ist eine Wahrscheinlichkeit (0–1)</translation>
     </message>
     <message>
-        <source>'%1' does not apply to a %2 sensor</source>
-        <translation>'%1' gilt nicht für einen %2-Sensor</translation>
+        <source>&apos;%1&apos; does not apply to a %2 sensor</source>
+        <translation>&apos;%1&apos; gilt nicht für einen %2-Sensor</translation>
     </message>
     <message>
-        <source>'lasers_per_firing' must be 1–%1</source>
-        <translation>'lasers_per_firing' muss 1–%1 sein</translation>
+        <source>&apos;lasers_per_firing&apos; must be 1–%1</source>
+        <translation>&apos;lasers_per_firing&apos; muss 1–%1 sein</translation>
     </message>
     <message>
-        <source>'lasers' must be a non-empty list</source>
-        <translation>'lasers' muss eine nichtleere Liste sein</translation>
+        <source>&apos;lasers&apos; must be a non-empty list</source>
+        <translation>&apos;lasers&apos; muss eine nichtleere Liste sein</translation>
     </message>
     <message>
         <source>at most %1 lasers</source>
@@ -3455,32 +4278,32 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>jeder Laser muss eine Map {elevation, …} sein</translation>
     </message>
     <message>
-        <source>'elevation' must be within (-90, 90) degrees</source>
-        <translation>'elevation' muss im Bereich (-90, 90) Grad liegen</translation>
+        <source>&apos;elevation&apos; must be within (-90, 90) degrees</source>
+        <translation>&apos;elevation&apos; muss im Bereich (-90, 90) Grad liegen</translation>
     </message>
     <message>
-        <source>'azimuth_offset' must be within [-180, 180] degrees</source>
-        <translation>'azimuth_offset' muss im Bereich [-180, 180] Grad liegen</translation>
+        <source>&apos;azimuth_offset&apos; must be within [-180, 180] degrees</source>
+        <translation>&apos;azimuth_offset&apos; muss im Bereich [-180, 180] Grad liegen</translation>
     </message>
     <message>
-        <source>'vertical_offset' must be within 1 m</source>
-        <translation>'vertical_offset' muss innerhalb von 1 m liegen</translation>
+        <source>&apos;vertical_offset&apos; must be within 1 m</source>
+        <translation>&apos;vertical_offset&apos; muss innerhalb von 1 m liegen</translation>
     </message>
     <message>
         <source>the laser fires outside its sequence (time_us must be within [0, sequence_us])</source>
         <translation>der Laser feuert außerhalb seiner Sequenz (time_us muss in [0, sequence_us] liegen)</translation>
     </message>
     <message>
-        <source>velodyne 'model' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>velodyne-'model' muss vlp16, vlp16_hires, hdl32e oder vlp32c sein</translation>
+        <source>velodyne &apos;model&apos; must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
+        <translation>velodyne-&apos;model&apos; muss vlp16, vlp16_hires, hdl32e oder vlp32c sein</translation>
     </message>
     <message>
         <source>a Velodyne data block holds 32 channels: firings_per_block × lasers must be 32</source>
         <translation>ein Velodyne-Datenblock enthält 32 Kanäle: firings_per_block × lasers muss 32 ergeben</translation>
     </message>
     <message>
-        <source>'fan' must be at most 360 degrees</source>
-        <translation>'fan' darf höchstens 360 Grad betragen</translation>
+        <source>&apos;fan&apos; must be at most 360 degrees</source>
+        <translation>&apos;fan&apos; darf höchstens 360 Grad betragen</translation>
     </message>
     <message>
         <source>servo needs -90 ≤ min ≤ max ≤ 90 degrees</source>
@@ -3491,28 +4314,28 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>das Sichtfeld muss innerhalb von 180° × 170° liegen</translation>
     </message>
     <message>
-        <source>'columns' and 'rows' must be 1–100000</source>
-        <translation>'columns' und 'rows' müssen 1–100000 sein</translation>
+        <source>&apos;columns&apos; and &apos;rows&apos; must be 1–100000</source>
+        <translation>&apos;columns&apos; und &apos;rows&apos; müssen 1–100000 sein</translation>
     </message>
     <message>
-        <source>'pattern' must be raster or lissajous</source>
-        <translation>'pattern' muss raster oder lissajous sein</translation>
+        <source>&apos;pattern&apos; must be raster or lissajous</source>
+        <translation>&apos;pattern&apos; muss raster oder lissajous sein</translation>
     </message>
     <message>
         <source>%1 rays per frame (at most %2; lower the resolution or raise the rate)</source>
         <translation>%1 Strahlen je Frame (höchstens %2; Auflösung verringern oder Rate erhöhen)</translation>
     </message>
     <message>
-        <source>unknown sensor '%1' (built in: %2; or a sensor .yaml file)</source>
-        <translation>unbekannter Sensor '%1' (eingebaut: %2; oder eine .yaml-Sensordatei)</translation>
+        <source>unknown sensor &apos;%1&apos; (built in: %2; or a sensor .yaml file)</source>
+        <translation>unbekannter Sensor &apos;%1&apos; (eingebaut: %2; oder eine .yaml-Sensordatei)</translation>
     </message>
     <message>
-        <source>option '%1' needs a number, not '%2'</source>
-        <translation>Option '%1' benötigt eine Zahl, nicht '%2'</translation>
+        <source>option &apos;%1&apos; needs a number, not &apos;%2&apos;</source>
+        <translation>Option &apos;%1&apos; benötigt eine Zahl, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>option '%1' = %2 is outside [%3, %4]</source>
-        <translation>Option '%1' = %2 liegt außerhalb von [%3, %4]</translation>
+        <source>option &apos;%1&apos; = %2 is outside [%3, %4]</source>
+        <translation>Option &apos;%1&apos; = %2 liegt außerhalb von [%3, %4]</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
@@ -3523,20 +4346,20 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>keine Szene angegeben (sim:conveyor, sim:powerline, sim:crane_yard, sim:room oder sim:FILE.yaml)</translation>
     </message>
     <message>
-        <source>'%1' is not key=value</source>
-        <translation>'%1' ist nicht key=value</translation>
+        <source>&apos;%1&apos; is not key=value</source>
+        <translation>&apos;%1&apos; ist nicht key=value</translation>
     </message>
     <message>
-        <source>option '%1' given twice</source>
-        <translation>Option '%1' doppelt angegeben</translation>
+        <source>option &apos;%1&apos; given twice</source>
+        <translation>Option &apos;%1&apos; doppelt angegeben</translation>
     </message>
     <message>
-        <source>'seed' must be a non-negative integer, not '%1'</source>
-        <translation>'seed' muss eine nichtnegative ganze Zahl sein, nicht '%1'</translation>
+        <source>&apos;seed&apos; must be a non-negative integer, not &apos;%1&apos;</source>
+        <translation>&apos;seed&apos; muss eine nichtnegative ganze Zahl sein, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'frames' must be a positive integer, not '%1'</source>
-        <translation>'frames' muss eine positive ganze Zahl sein, nicht '%1'</translation>
+        <source>&apos;frames&apos; must be a positive integer, not &apos;%1&apos;</source>
+        <translation>&apos;frames&apos; muss eine positive ganze Zahl sein, nicht &apos;%1&apos;</translation>
     </message>
     <message>
         <source>internal: the decoder produced frame %1 after %2 frames</source>
@@ -3561,6 +4384,38 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>simulator: frame %1 does not exist</source>
         <translation>Simulator: Frame %1 existiert nicht</translation>
+    </message>
+    <message>
+        <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such trajectory file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3712,10 +4567,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Punktwolken öffnen</translation>
     </message>
     <message>
-        <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.yaml *.yml);;All files (*)</source>
-        <translation>Punktwolken und Sitzungen (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.yaml *.yml);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>Open a dataset root</source>
         <translation>Datensatz-Wurzelverzeichnis öffnen</translation>
     </message>
@@ -3724,8 +4575,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Velodyne-Aufzeichnung öffnen</translation>
     </message>
     <message>
-        <source>Captures (*.pcap);;All files (*)</source>
-        <translation>Aufzeichnungen (*.pcap);;Alle Dateien (*)</translation>
+        <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3842,6 +4697,26 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>Slope angle estimation</source>
         <translation>Schätzung des Neigungswinkels</translation>
     </message>
+    <message>
+        <source>Other (outside named stages)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Levelling on the ground plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Concentric zone model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region-wise plane fitting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region checks and labels</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::StageView</name>
@@ -3932,6 +4807,61 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>Frame %1: %2 points, %3 in the ROI, %4 detections</source>
         <translation>Frame %1: %2 Punkte, %3 in der ROI, %4 Erkennungen</translation>
     </message>
+    <message>
+        <source>Score all classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring all classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring %1 (the classes %2 predicts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::SweepPlots</name>
+    <message>
+        <source>best of the other parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished">Mittelwert</translation>
+    </message>
+    <message>
+        <source>combinations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precision-recall of </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished">Sensitivität (Recall)</translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished">Präzision</translation>
+    </message>
+    <message>
+        <source>Pareto set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objective vs time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean total time per frame (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::TerrainSlope</name>
@@ -3959,18 +4889,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
 <context>
     <name>lb::Timeline</name>
     <message>
-        <source>Previous frame</source>
-        <translation>Vorheriger Frame</translation>
-    </message>
-    <message>
-        <source>Play / pause</source>
-        <translation>Abspielen / Pause</translation>
-    </message>
-    <message>
-        <source>Next frame</source>
-        <translation>Nächster Frame</translation>
-    </message>
-    <message>
         <source>Scrub through the recording</source>
         <translation>Durch die Aufzeichnung navigieren</translation>
     </message>
@@ -3987,20 +4905,40 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Wiedergaberate in Frames pro Sekunde</translation>
     </message>
     <message>
-        <source>%1 / %2</source>
-        <translation>%1 / %2</translation>
-    </message>
-    <message>
-        <source>%1 / ∞</source>
-        <translation>%1 / ∞</translation>
-    </message>
-    <message>
         <source>frame %1</source>
         <translation>Frame %1</translation>
     </message>
     <message>
         <source>dropped (slow processing) %1</source>
         <translation>verworfen (langsame Verarbeitung) %1</translation>
+    </message>
+    <message>
+        <source>First frame (Ctrl+Home)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous frame (Ctrl+Left)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play / pause (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next frame (Ctrl+Right)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last frame (Ctrl+End)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · %2 / %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · %2 / ∞</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -4040,6 +4978,585 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>%1 frames timed · %2 read · %3 dropped (processing slower than the source)</source>
         <translation>%1 Frames gemessen · %2 gelesen · %3 verworfen (Verarbeitung langsamer als die Quelle)</translation>
+    </message>
+    <message>
+        <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::Tune</name>
+    <message>
+        <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: an unbounded source needs --frames N</source>
+        <translation type="unfinished">%1: eine unbegrenzte Quelle benötigt --frames N</translation>
+    </message>
+    <message>
+        <source>%1: no part.json (not the output of sweep --shard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: missing (incomplete sweep part)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: truncated record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: no sweep parts given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and %2 are parts of different sweeps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: shard %2/%3 is out of range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: shard %2/%3 given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard %1/%2 of the sweep is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: combination %1 appears in two parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: the parts hold %1 of %2 combinations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unreadable sweep record near &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--split %1: %2 has %3 frames, too few to split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give at least one --vary KEY=…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: empty list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--max-ms must be positive</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--match-radius must be a positive number of metres</source>
+        <translation type="unfinished">--match-radius muss eine positive Anzahl Meter sein</translation>
+    </message>
+    <message>
+        <source>--split must be a fraction between 0 and 1 (exclusive)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--split and --validate exclude each other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the number of validated combinations must be at least 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give at least one SOURCE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard I/N needs 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: more than %1 combinations; vary fewer values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: does not belong to this sweep; remove the work area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a range is LO:HI:STEP (three numbers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the step must be positive, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>LO is greater than HI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; must stay within [%2, %3]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 values; at most %2 per parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation type="unfinished">unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is varied twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty value in the list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value &apos;%1&apos; given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::TunePanel</name>
+    <message>
+        <source>Apply tuned parameters (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a plugin on the Algorithm panel first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a parameter to vary.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a source first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no frame on screen.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The session has no labeled frames yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Running %n combination(s)…</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Canceling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not eligible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 over two parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 against %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Canceled after %n combination(s); nothing was applied or written.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Combination %1 has not finished.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Algorithm panel already shows %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run a sweep first: there is no combination to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1 as %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Algorithm</source>
+        <translation type="unfinished">Al&amp;gorithmus</translation>
+    </message>
+    <message>
+        <source>&amp;Tune…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep one or two parameters and apply the best combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished">&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Vary:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;And:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points IoU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects accuracy TP / (TP + FN + FP)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>of</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Objective:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame on screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All frames of the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labeled frames of the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at most </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Frames:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid (every combination)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refine (grid, then halve the steps around the best)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no time budget</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combinations slower than this (mean total per frame) cannot be the best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Search:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Region:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run Sweep</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run every combination on the frames (Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stop the sweep; nothing is applied or written (Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%v / %m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a point or a cell to apply that combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a row to apply that combination to the Algorithm panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as &amp;Preset…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the selected combination (else the best) as a preset YAML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo %1 (Ctrl+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo %1 (Ctrl+Shift+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save preset</source>
+        <translation type="unfinished">Voreinstellung speichern</translation>
+    </message>
+    <message>
+        <source>Presets (*.yaml)</source>
+        <translation type="unfinished">Voreinstellungen (*.yaml)</translation>
+    </message>
+    <message>
+        <source>%1: a live source can only be tuned on the frame on screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the frame on screen has no labels to score against</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: an unbounded source needs a frame limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::TuneVaryRow</name>
+    <message>
+        <source>Range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A range from low to high (inclusive) in steps, or a list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowest value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Highest value (included when the steps reach it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step between values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>values, comma-separated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>— none —</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n value(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4081,12 +5598,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: Frame %2 wird anders gelesen als beim Öffnen der Aufzeichnung (wurde die Datei geändert?)</translation>
     </message>
     <message>
-        <source>--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>--model: '%1' muss vlp16, vlp16_hires, hdl32e oder vlp32c sein</translation>
+        <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
+        <translation>--model: &apos;%1&apos; muss vlp16, vlp16_hires, hdl32e oder vlp32c sein</translation>
     </message>
     <message>
-        <source>--return: '%1' must be strongest, last or dual</source>
-        <translation>--return: '%1' muss strongest, last oder dual sein</translation>
+        <source>--return: &apos;%1&apos; must be strongest, last or dual</source>
+        <translation>--return: &apos;%1&apos; muss strongest, last oder dual sein</translation>
     </message>
     <message>
         <source>--cut-angle must be in [0, 360)</source>
@@ -4109,8 +5626,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: die Aufzeichnung enthält nur %2-Echos; diese werden dekodiert (--return %3 benötigt eine Dual-Return-Aufzeichnung)</translation>
     </message>
     <message>
-        <source>%1: '%2' is not an IPv4 address (a.b.c.d)</source>
-        <translation>%1: '%2' ist keine IPv4-Adresse (a.b.c.d)</translation>
+        <source>%1: &apos;%2&apos; is not an IPv4 address (a.b.c.d)</source>
+        <translation>%1: &apos;%2&apos; ist keine IPv4-Adresse (a.b.c.d)</translation>
     </message>
     <message>
         <source>%1: expected udp://ADDR:PORT (e.g. udp://0.0.0.0:2368)</source>
@@ -4168,20 +5685,28 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>%1: record %2 is damaged (%3), before any Velodyne data</source>
         <translation>%1: Datensatz %2 ist beschädigt (%3), noch vor allen Velodyne-Daten</translation>
     </message>
+    <message>
+        <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: laser_id %2 is out of range or repeated</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Yaml</name>
     <message>
-        <source>%1: '%2' must be %3</source>
-        <translation>%1: '%2' muss %3 sein</translation>
+        <source>%1: &apos;%2&apos; must be %3</source>
+        <translation>%1: &apos;%2&apos; muss %3 sein</translation>
     </message>
     <message>
-        <source>%1: unknown key '%2' (expected one of: %3)</source>
-        <translation>%1: unbekannter Schlüssel '%2' (erwartet: einer von %3)</translation>
+        <source>%1: unknown key &apos;%2&apos; (expected one of: %3)</source>
+        <translation>%1: unbekannter Schlüssel &apos;%2&apos; (erwartet: einer von %3)</translation>
     </message>
     <message>
-        <source>%1: missing key '%2'</source>
-        <translation>%1: Schlüssel '%2' fehlt</translation>
+        <source>%1: missing key &apos;%2&apos;</source>
+        <translation>%1: Schlüssel &apos;%2&apos; fehlt</translation>
     </message>
     <message>
         <source>%1:%2:%3: YAML syntax error: %4</source>
@@ -4195,8 +5720,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Diese Hilfe anzeigen.</translation>
     </message>
     <message>
-        <source>usage: lidarbench-cli %1 (see 'lidarbench-cli %2 --help')</source>
-        <translation>Aufruf: lidarbench-cli %1 (siehe 'lidarbench-cli %2 --help')</translation>
+        <source>usage: lidarbench-cli %1 (see &apos;lidarbench-cli %2 --help&apos;)</source>
+        <translation>Aufruf: lidarbench-cli %1 (siehe &apos;lidarbench-cli %2 --help&apos;)</translation>
     </message>
     <message>
         <source>Set a parameter (repeatable).</source>
@@ -4219,10 +5744,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Zu behaltende Velodyne-Echos: strongest, last oder dual.</translation>
     </message>
     <message>
-        <source>Velodyne model: vlp16, vlp16_hires, hdl32e or vlp32c.</source>
-        <translation>Velodyne-Modell: vlp16, vlp16_hires, hdl32e oder vlp32c.</translation>
-    </message>
-    <message>
         <source>Azimuth where rotations are split (degrees).</source>
         <translation>Azimut, an dem die Umdrehungen getrennt werden (Grad).</translation>
     </message>
@@ -4239,20 +5760,16 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Live-UDP: Pakete nur von dieser Adresse annehmen.</translation>
     </message>
     <message>
-        <source>--%1: '%2' is not a number</source>
-        <translation>--%1: '%2' ist keine Zahl</translation>
+        <source>--%1: &apos;%2&apos; is not a number</source>
+        <translation>--%1: &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
-        <source>--%1: '%2' must be an integer in [%3, %4]</source>
-        <translation>--%1: '%2' muss eine ganze Zahl in [%3, %4] sein</translation>
+        <source>--%1: &apos;%2&apos; must be an integer in [%3, %4]</source>
+        <translation>--%1: &apos;%2&apos; muss eine ganze Zahl in [%3, %4] sein</translation>
     </message>
     <message>
-        <source>--return: '%1' must be strongest, last or dual</source>
-        <translation>--return: '%1' muss strongest, last oder dual sein</translation>
-    </message>
-    <message>
-        <source>--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>--model: '%1' muss vlp16, vlp16_hires, hdl32e oder vlp32c sein</translation>
+        <source>--return: &apos;%1&apos; must be strongest, last or dual</source>
+        <translation>--return: &apos;%1&apos; muss strongest, last oder dual sein</translation>
     </message>
     <message>
         <source>--cut-angle must be in [0, 360)</source>
@@ -4273,10 +5790,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>%1: an unbounded source needs --frames N</source>
         <translation>%1: eine unbegrenzte Quelle benötigt --frames N</translation>
-    </message>
-    <message>
-        <source>Output format: pcd, ply, las, bin or csv.</source>
-        <translation>Ausgabeformat: pcd, ply, las, bin oder csv.</translation>
     </message>
     <message>
         <source>convert: --format pcap is only written by simulate</source>
@@ -4323,8 +5836,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Speicher erschöpft</translation>
     </message>
     <message>
-        <source>unknown command '%1' (see --help)</source>
-        <translation>unbekannter Befehl '%1' (siehe --help)</translation>
+        <source>unknown command &apos;%1&apos; (see --help)</source>
+        <translation>unbekannter Befehl &apos;%1&apos; (siehe --help)</translation>
     </message>
     <message>
         <source>Usage: lidarbench-cli COMMAND [options]   (lidarbench-cli COMMAND --help for details)</source>
@@ -4335,10 +5848,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Befehle:</translation>
     </message>
     <message>
-        <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), a dataset root, udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation>SOURCE ist eine Datei (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), ein Datensatz-Wurzelverzeichnis, udp://ADDR:PORT oder sim:NAME[?key=value&amp;...].</translation>
-    </message>
-    <message>
         <source>Exit codes: 0 success, 1 bad input or failure, 2 bad usage.</source>
         <translation>Exit-Codes: 0 Erfolg, 1 fehlerhafte Eingabe oder Fehlschlag, 2 fehlerhafter Aufruf.</translation>
     </message>
@@ -4347,16 +5856,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Jeden Frame R-mal ausführen (Standard 1).</translation>
     </message>
     <message>
-        <source>Write the JSON report to F ('-' = standard output).</source>
-        <translation>JSON-Bericht nach F schreiben ('-' = Standardausgabe).</translation>
+        <source>Write the JSON report to F (&apos;-&apos; = standard output).</source>
+        <translation>JSON-Bericht nach F schreiben (&apos;-&apos; = Standardausgabe).</translation>
     </message>
     <message>
         <source>%1 on %2: %3 frames x %4 runs, %5 points per frame</source>
         <translation>%1 auf %2: %3 Frames x %4 Durchläufe, %5 Punkte je Frame</translation>
-    </message>
-    <message>
-        <source>throughput: %1 frames/s, %2 points/s (from the mean total stage time)</source>
-        <translation>Durchsatz: %1 Frames/s, %2 Punkte/s (aus der mittleren Gesamtzeit der Stufen)</translation>
     </message>
     <message>
         <source>Dataset root whose labels/ and objects/ are the truth.</source>
@@ -4383,12 +5888,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Sensorpose x,y,z,roll,pitch,yaw (Meter, Grad).</translation>
     </message>
     <message>
-        <source>Write one CSV row per frame to F ('-' = standard output).</source>
-        <translation>Eine CSV-Zeile je Frame nach F schreiben ('-' = Standardausgabe).</translation>
+        <source>Write one CSV row per frame to F (&apos;-&apos; = standard output).</source>
+        <translation>Eine CSV-Zeile je Frame nach F schreiben (&apos;-&apos; = Standardausgabe).</translation>
     </message>
     <message>
-        <source>Write a Markdown report to F ('-' = standard output).</source>
-        <translation>Markdown-Bericht nach F schreiben ('-' = Standardausgabe).</translation>
+        <source>Write a Markdown report to F (&apos;-&apos; = standard output).</source>
+        <translation>Markdown-Bericht nach F schreiben (&apos;-&apos; = Standardausgabe).</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
@@ -4397,14 +5902,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>%1: not a labeled dataset root (it has no labels/ or objects/ directory)</source>
         <translation>%1: kein gelabeltes Datensatz-Wurzelverzeichnis (es hat kein Verzeichnis labels/ oder objects/)</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation>%1: Frame %2 hat keine Labels (labels/%3.label oder objects/%3.yaml)</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation>%1: Frame %2 hat keine Labels; --labels DIR angeben (ein gelabeltes Datensatz-Wurzelverzeichnis)</translation>
     </message>
     <message>
         <source>%1 on %2: %3 frames</source>
@@ -4471,8 +5968,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>render: dieser Build hat keinen Offscreen-Renderer (konfiguriert mit LB_BUILD_RENDER=OFF)</translation>
     </message>
     <message>
-        <source>--size: '%1' must be WxH with 16..8192 pixels per side, e.g. 1280x960</source>
-        <translation>--size: '%1' muss WxH mit 16..8192 Pixeln je Seite sein, z. B. 1280x960</translation>
+        <source>--size: &apos;%1&apos; must be WxH with 16..8192 pixels per side, e.g. 1280x960</source>
+        <translation>--size: &apos;%1&apos; muss WxH mit 16..8192 Pixeln je Seite sein, z. B. 1280x960</translation>
     </message>
     <message>
         <source>%1: no frame %2 arrived within 10 s</source>
@@ -4527,12 +6024,12 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>render: --out muss eine .png-Datei angeben</translation>
     </message>
     <message>
-        <source>--view: '%1' must be top, front, side or iso</source>
-        <translation>--view: '%1' muss top, front, side oder iso sein</translation>
+        <source>--view: &apos;%1&apos; must be top, front, side or iso</source>
+        <translation>--view: &apos;%1&apos; muss top, front, side oder iso sein</translation>
     </message>
     <message>
-        <source>--color: '%1' must be class, intensity, height, ring, prediction or errors</source>
-        <translation>--color: '%1' muss class, intensity, height, ring, prediction oder errors sein</translation>
+        <source>--color: &apos;%1&apos; must be class, intensity, height, ring, prediction or errors</source>
+        <translation>--color: &apos;%1&apos; muss class, intensity, height, ring, prediction oder errors sein</translation>
     </message>
     <message>
         <source>render: --set and --preset need --algo ALGO</source>
@@ -4555,8 +6052,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>%1: kein Datensatz-Wurzelverzeichnis (kein labels/ oder objects/)</translation>
     </message>
     <message>
-        <source>--stage: '%1' is not a stage of %2</source>
-        <translation>--stage: '%1' ist keine Stufe von %2</translation>
+        <source>--stage: &apos;%1&apos; is not a stage of %2</source>
+        <translation>--stage: &apos;%1&apos; ist keine Stufe von %2</translation>
     </message>
     <message>
         <source>wrote %1 (%2x%3, %4 points, colour %5)</source>
@@ -4607,16 +6104,8 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Ausgabe-Datensatz-Wurzelverzeichnis (darf noch nicht existieren).</translation>
     </message>
     <message>
-        <source>Frame format: pcd (default), las, bin, csv, ply or pcap (Velodyne sensors).</source>
-        <translation>Frame-Format: pcd (Standard), las, bin, csv, ply oder pcap (Velodyne-Sensoren).</translation>
-    </message>
-    <message>
-        <source>Random seed (default 0 or the scene's seed= option).</source>
+        <source>Random seed (default 0 or the scene&apos;s seed= option).</source>
         <translation>Zufalls-Seed (Standard 0 oder die Option seed= der Szene).</translation>
-    </message>
-    <message>
-        <source>Sensor: vlp16, vlp16_hires, hdl32e, vlp32c, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation>Sensor: vlp16, vlp16_hires, hdl32e, vlp32c, hokuyo_urg04lx, mems_40x30 oder eine .yaml-Sensordatei.</translation>
     </message>
     <message>
         <source>simulate: --scene NAME|FILE is required</source>
@@ -4631,11 +6120,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>simulate: --frames N ist erforderlich</translation>
     </message>
     <message>
-        <source>simulate: --format must be pcd, las, bin, csv, ply or pcap</source>
-        <translation>simulate: --format muss pcd, las, bin, csv, ply oder pcap sein</translation>
-    </message>
-    <message>
-        <source>simulate: warning: KITTI .bin stores float coordinates; this scene's world origin costs them their precision (use las or pcd)</source>
+        <source>simulate: warning: KITTI .bin stores float coordinates; this scene&apos;s world origin costs them their precision (use las or pcd)</source>
         <translation>simulate: Warnung: KITTI-.bin speichert Gleitkomma-Koordinaten; der Weltursprung dieser Szene kostet sie ihre Genauigkeit (las oder pcd verwenden)</translation>
     </message>
     <message>
@@ -4678,6 +6163,318 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <source>%1: no frames: all %2 datagrams came from other senders and were rejected by --sensor-address</source>
         <translation>%1: keine Frames: alle %2 Datagramme kamen von anderen Absendern und wurden durch --sensor-address abgewiesen</translation>
     </message>
+    <message>
+        <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: --shard needs a recording or simulated source, not a live stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--messages must be points or packets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>convert: --messages applies to --format mcap only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score every class (default: only the classes the plugin declares it predicts).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output directory for the merged result (must not exist yet).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: --out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: already exists; merge writes a new directory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is a sweep part, but this build has no sweep support</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merged %1 %2 parts -&gt; %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>record: --format must be pcap or mcap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no data packets were received</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ETA %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best: %1  objective %2  mean %3 ms per frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>train</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train vs validation (%1):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the first N frames of each source.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score the best combinations on these held-out sources (all up to the next option).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many of the best combinations to validate (default 5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run only the I-th of N disjoint parts of the combinations.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worker threads (default: all cores).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output directory.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print a JSON summary on standard output.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: --out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: plots skipped (this build has no offscreen renderer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: malformed frame evaluation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a frame evaluation has no frame index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: timing state lacks &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a JSON object (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: its frame range is not that of shard %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard %1 is given twice (%2 and %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a timing stage has no id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage point counts must be [stage, points] pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the part was made by %2 %3 but this installation has version %4</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::cli::commands</name>
@@ -4714,8 +6511,20 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Live-Velodyne-Pakete in eine pcap-Datei aufzeichnen.</translation>
     </message>
     <message>
-        <source>Send a capture's packets at their recorded pace.</source>
+        <source>Send a capture&apos;s packets at their recorded pace.</source>
         <translation>Die Pakete einer Aufzeichnung im aufgezeichneten Tempo senden.</translation>
+    </message>
+    <message>
+        <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -4820,10 +6629,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Fehler (TP / FP / FN)</translation>
     </message>
     <message>
-        <source>Class</source>
-        <translation>Klasse</translation>
-    </message>
-    <message>
         <source>Class (no labels)</source>
         <translation>Klasse (keine Labels)</translation>
     </message>
@@ -4840,10 +6645,6 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
         <translation>Ring</translation>
     </message>
     <message>
-        <source>Errors</source>
-        <translation>Fehler</translation>
-    </message>
-    <message>
         <source>Errors (no labels)</source>
         <translation>Fehler (keine Labels)</translation>
     </message>
@@ -4854,6 +6655,22 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <message>
         <source>ignored</source>
         <translation>ignoriert</translation>
+    </message>
+    <message>
+        <source>Labels: class (ground truth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels: class (from the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Algorithm output: predicted class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errors: algorithm output vs labels</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -27,7 +27,7 @@
         <translation>&amp;Resetuj</translation>
     </message>
     <message>
-        <source>Reset every parameter to the plugin's default</source>
+        <source>Reset every parameter to the plugin&apos;s default</source>
         <translation>Przywróć wszystkie parametry do wartości domyślnych wtyczki</translation>
     </message>
     <message>
@@ -39,12 +39,20 @@
         <translation>Uruchom wtyczkę ponownie na wyświetlanej klatce</translation>
     </message>
     <message>
-        <source>Range %1 to %2%3</source>
-        <translation>Zakres od %1 do %2%3</translation>
-    </message>
-    <message>
         <source>no plugin selected</source>
         <translation>nie wybrano wtyczki</translation>
+    </message>
+    <message>
+        <source>Reset to Defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -90,6 +98,213 @@
     </message>
 </context>
 <context>
+    <name>lb::Bag</name>
+    <message>
+        <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: mixes sqlite3 and MCAP files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no rosbag2_bagfile_information</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: lists no bag files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: interpolation must be sequence or driver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no topic %2 (topics: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2, message %3: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2: frame %3 could not be decoded again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has %3 frames; there is no frame %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR message of %1 bytes has no encapsulation header</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished">%1: %2</translation>
+    </message>
+    <message>
+        <source>implausible uncompressed size %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uncompressed chunk of %1 bytes claims %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrupt zstd chunk (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zstd chunk inflates to %1 bytes, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrupt lz4 chunk (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zstd compression failed (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lz4 compression failed (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: field of %2 bytes runs past the record&apos;s end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: corrupt MCAP at offset %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: message on unknown channel %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: write failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot create</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot rename into place (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 has no x, y and z fields</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such bag file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: message row %2 has disappeared</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open as sqlite3 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::BatchRun</name>
     <message>
         <source>Choose an algorithm first</source>
@@ -129,6 +344,20 @@
     </message>
 </context>
 <context>
+    <name>lb::Capabilities</name>
+    <message>
+        <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::ChartView</name>
+    <message>
+        <source>Open in Window</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::ClassPalette</name>
     <message>
         <source>Class</source>
@@ -150,8 +379,8 @@
 <context>
     <name>lb::ClassTable</name>
     <message>
-        <source>%1: expected a 'classes:' list</source>
-        <translation>%1: oczekiwano listy 'classes:'</translation>
+        <source>%1: expected a &apos;classes:&apos; list</source>
+        <translation>%1: oczekiwano listy &apos;classes:&apos;</translation>
     </message>
     <message>
         <source>%1: each class must be a map {id, name, color, key}</source>
@@ -162,56 +391,56 @@
         <translation>%1: identyfikator klasy %2 jest poza zakresem 0–65535</translation>
     </message>
     <message>
-        <source>%1: class name '%2' must be lower-case letters, digits and '_'</source>
-        <translation>%1: nazwa klasy '%2' może zawierać tylko małe litery, cyfry i '_'</translation>
+        <source>%1: class name &apos;%2&apos; must be lower-case letters, digits and &apos;_&apos;</source>
+        <translation>%1: nazwa klasy &apos;%2&apos; może zawierać tylko małe litery, cyfry i &apos;_&apos;</translation>
     </message>
     <message>
-        <source>%1: colour '%2' of class '%3' is not #rrggbb</source>
-        <translation>%1: kolor '%2' klasy '%3' nie ma postaci #rrggbb</translation>
+        <source>%1: colour &apos;%2&apos; of class &apos;%3&apos; is not #rrggbb</source>
+        <translation>%1: kolor &apos;%2&apos; klasy &apos;%3&apos; nie ma postaci #rrggbb</translation>
     </message>
     <message>
-        <source>%1: shortcut key '%2' must be one character</source>
-        <translation>%1: klawisz skrótu '%2' musi być pojedynczym znakiem</translation>
+        <source>%1: shortcut key &apos;%2&apos; must be one character</source>
+        <translation>%1: klawisz skrótu &apos;%2&apos; musi być pojedynczym znakiem</translation>
     </message>
     <message>
         <source>%1: class id %2 appears twice</source>
         <translation>%1: identyfikator klasy %2 występuje dwukrotnie</translation>
     </message>
     <message>
-        <source>%1: class name '%2' appears twice</source>
-        <translation>%1: nazwa klasy '%2' występuje dwukrotnie</translation>
+        <source>%1: class name &apos;%2&apos; appears twice</source>
+        <translation>%1: nazwa klasy &apos;%2&apos; występuje dwukrotnie</translation>
     </message>
     <message>
-        <source>%1: shortcut key '%2' is used twice</source>
-        <translation>%1: klawisz skrótu '%2' jest użyty dwukrotnie</translation>
+        <source>%1: shortcut key &apos;%2&apos; is used twice</source>
+        <translation>%1: klawisz skrótu &apos;%2&apos; jest użyty dwukrotnie</translation>
     </message>
     <message>
         <source>%1: class id %2 is reserved (user classes use ids from 100)</source>
         <translation>%1: identyfikator klasy %2 jest zarezerwowany (klasy użytkownika mają identyfikatory od 100)</translation>
     </message>
     <message>
-        <source>%1: class id %2 must be named '%3', not '%4'</source>
-        <translation>%1: klasa o identyfikatorze %2 musi się nazywać '%3', a nie '%4'</translation>
+        <source>%1: class id %2 must be named &apos;%3&apos;, not &apos;%4&apos;</source>
+        <translation>%1: klasa o identyfikatorze %2 musi się nazywać &apos;%3&apos;, a nie &apos;%4&apos;</translation>
     </message>
     <message>
         <source>%1: class 0 (unlabeled) is missing</source>
         <translation>%1: brak klasy 0 (bez etykiety)</translation>
     </message>
     <message>
-        <source>%1: unknown class '%2'</source>
-        <translation>%1: nieznana klasa '%2'</translation>
+        <source>%1: unknown class &apos;%2&apos;</source>
+        <translation>%1: nieznana klasa &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>class name '%1' must be lower-case letters, digits and '_'</source>
-        <translation>nazwa klasy '%1' może zawierać tylko małe litery, cyfry i '_'</translation>
+        <source>class name &apos;%1&apos; must be lower-case letters, digits and &apos;_&apos;</source>
+        <translation>nazwa klasy &apos;%1&apos; może zawierać tylko małe litery, cyfry i &apos;_&apos;</translation>
     </message>
     <message>
-        <source>colour '%1' is not #rrggbb</source>
-        <translation>kolor '%1' nie ma postaci #rrggbb</translation>
+        <source>colour &apos;%1&apos; is not #rrggbb</source>
+        <translation>kolor &apos;%1&apos; nie ma postaci #rrggbb</translation>
     </message>
     <message>
-        <source>class '%1' exists already</source>
-        <translation>klasa '%1' już istnieje</translation>
+        <source>class &apos;%1&apos; exists already</source>
+        <translation>klasa &apos;%1&apos; już istnieje</translation>
     </message>
     <message>
         <source>class id %1 is reserved or in use (user classes use free ids from 100)</source>
@@ -245,16 +474,16 @@
         <translation>wiersz %1, kolumna %2: pusta wartość</translation>
     </message>
     <message>
-        <source>line %1, column %2: '%3' is not a number</source>
-        <translation>wiersz %1, kolumna %2: '%3' nie jest liczbą</translation>
+        <source>line %1, column %2: &apos;%3&apos; is not a number</source>
+        <translation>wiersz %1, kolumna %2: &apos;%3&apos; nie jest liczbą</translation>
     </message>
     <message>
-        <source>line %1: label '%2' is not an integer from 0 to 4294967295</source>
-        <translation>wiersz %1: etykieta '%2' nie jest liczbą całkowitą z zakresu od 0 do 4294967295</translation>
+        <source>line %1: label &apos;%2&apos; is not an integer from 0 to 4294967295</source>
+        <translation>wiersz %1: etykieta &apos;%2&apos; nie jest liczbą całkowitą z zakresu od 0 do 4294967295</translation>
     </message>
     <message>
-        <source>line %1: ring '%2' is not an integer from 0 to 65535</source>
-        <translation>wiersz %1: pierścień '%2' nie jest liczbą całkowitą z zakresu od 0 do 65535</translation>
+        <source>line %1: ring &apos;%2&apos; is not an integer from 0 to 65535</source>
+        <translation>wiersz %1: pierścień &apos;%2&apos; nie jest liczbą całkowitą z zakresu od 0 do 65535</translation>
     </message>
     <message>
         <source>no points (only comments or blank lines)</source>
@@ -268,24 +497,24 @@
         <translation>%1:%2: oczekiwano %3 pól rozdzielonych przecinkami, otrzymano %4</translation>
     </message>
     <message>
-        <source>%1:%2: '%3' is not a number</source>
-        <translation>%1:%2: '%3' nie jest liczbą</translation>
+        <source>%1:%2: &apos;%3&apos; is not a number</source>
+        <translation>%1:%2: &apos;%3&apos; nie jest liczbą</translation>
     </message>
     <message>
-        <source>%1:%2: '%3' is not a non-negative integer</source>
-        <translation>%1:%2: '%3' nie jest nieujemną liczbą całkowitą</translation>
+        <source>%1:%2: &apos;%3&apos; is not a non-negative integer</source>
+        <translation>%1:%2: &apos;%3&apos; nie jest nieujemną liczbą całkowitą</translation>
     </message>
     <message>
         <source>%1: expected a map {model, pose}</source>
         <translation>%1: oczekiwano mapy {model, pose}</translation>
     </message>
     <message>
-        <source>%1: 'pose' must be a map {x, y, z, roll, pitch, yaw}</source>
-        <translation>%1: 'pose' musi być mapą {x, y, z, roll, pitch, yaw}</translation>
+        <source>%1: &apos;pose&apos; must be a map {x, y, z, roll, pitch, yaw}</source>
+        <translation>%1: &apos;pose&apos; musi być mapą {x, y, z, roll, pitch, yaw}</translation>
     </message>
     <message>
-        <source>%1: 'elevations' must be a list of degrees</source>
-        <translation>%1: 'elevations' musi być listą kątów w stopniach</translation>
+        <source>%1: &apos;elevations&apos; must be a list of degrees</source>
+        <translation>%1: &apos;elevations&apos; musi być listą kątów w stopniach</translation>
     </message>
     <message>
         <source>%1: %2 labels for a frame of %3 points</source>
@@ -317,6 +546,18 @@
     <message>
         <source>point metrics: %1 predicted classes, %2 truth labels and %3 region flags do not agree</source>
         <translation>metryki punktowe: liczba przewidzianych klas (%1), etykiet prawdy (%2) i flag obszaru (%3) nie jest zgodna</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
+        <translation type="unfinished">%1: klatka %2 nie ma etykiet (labels/%3.label lub objects/%3.yaml)</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
+        <translation type="unfinished">%1: klatka %2 nie ma etykiet; podaj --labels DIR (katalog główny etykietowanego zbioru danych)</translation>
+    </message>
+    <message>
+        <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -469,16 +710,24 @@
         <source>Points after each stage</source>
         <translation>Punkty po każdym etapie</translation>
     </message>
+    <message>
+        <source>(the classes the plugin predicts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classes scored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation type="unfinished">Wykresy</translation>
+    </message>
 </context>
 <context>
     <name>lb::FileDropHandler</name>
     <message>
         <source>%1: no such file or directory</source>
         <translation>%1: nie ma takiego pliku ani katalogu</translation>
-    </message>
-    <message>
-        <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; dataset folders; session files)</source>
-        <translation>%1: to nie jest plik, który LidarBench może otworzyć (chmury punktów: pcd, ply, las, csv/xyz/txt, KITTI bin; nagrania: pcap; foldery zbiorów danych; pliki sesji)</translation>
     </message>
     <message>
         <source>Cannot open the dropped item</source>
@@ -496,16 +745,16 @@
             <numerusform>Pominięto %n dodatkowych upuszczonych elementów: naraz może być otwarte tylko jedno źródło</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Formats</name>
     <message>
-        <source>unknown format '%1' (expected pcd, ply, las, bin, csv or pcap)</source>
-        <translation>nieznany format '%1' (oczekiwano pcd, ply, las, bin, csv lub pcap)</translation>
-    </message>
-    <message>
-        <source>%1: LAZ (compressed LAS) is not supported; decompress it first, e.g. 'pdal translate in.laz out.las' or 'las2las -i in.laz -o out.las'</source>
-        <translation>%1: LAZ (skompresowany LAS) nie jest obsługiwany; najpierw go rozpakuj, np. 'pdal translate in.laz out.las' lub 'las2las -i in.laz -o out.las'</translation>
+        <source>%1: LAZ (compressed LAS) is not supported; decompress it first, e.g. &apos;pdal translate in.laz out.las&apos; or &apos;las2las -i in.laz -o out.las&apos;</source>
+        <translation>%1: LAZ (skompresowany LAS) nie jest obsługiwany; najpierw go rozpakuj, np. &apos;pdal translate in.laz out.las&apos; lub &apos;las2las -i in.laz -o out.las&apos;</translation>
     </message>
     <message>
         <source>%1: a capture holds many frames; open it as a SOURCE, not as a single frame</source>
@@ -520,16 +769,16 @@
         <translation>%1: %2 etykiet dla %3 punktów</translation>
     </message>
     <message>
-        <source>%1: cannot write format '%2' as a single frame</source>
-        <translation>%1: nie można zapisać formatu '%2' jako pojedynczej klatki</translation>
+        <source>%1: cannot write format &apos;%2&apos; as a single frame</source>
+        <translation>%1: nie można zapisać formatu &apos;%2&apos; jako pojedynczej klatki</translation>
     </message>
     <message>
-        <source>field '%1' appears twice</source>
-        <translation>pole '%1' występuje dwukrotnie</translation>
+        <source>field &apos;%1&apos; appears twice</source>
+        <translation>pole &apos;%1&apos; występuje dwukrotnie</translation>
     </message>
     <message>
-        <source>field '%1' has COUNT %2; coordinates need COUNT 1</source>
-        <translation>pole '%1' ma COUNT %2; współrzędne wymagają COUNT 1</translation>
+        <source>field &apos;%1&apos; has COUNT %2; coordinates need COUNT 1</source>
+        <translation>pole &apos;%1&apos; ma COUNT %2; współrzędne wymagają COUNT 1</translation>
     </message>
     <message>
         <source>the points have no x, y and z fields</source>
@@ -547,12 +796,16 @@
         <source>%1 of %2 points have NaN or infinite coordinates</source>
         <translation>%1 z %2 punktów ma współrzędne NaN lub nieskończone</translation>
     </message>
+    <message>
+        <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Frame</name>
     <message>
-        <source>%1: frame array '%2' does not match the point count %3</source>
-        <translation>%1: tablica klatki '%2' nie odpowiada liczbie punktów %3</translation>
+        <source>%1: frame array &apos;%2&apos; does not match the point count %3</source>
+        <translation>%1: tablica klatki &apos;%2&apos; nie odpowiada liczbie punktów %3</translation>
     </message>
 </context>
 <context>
@@ -560,10 +813,6 @@
     <message>
         <source>the frame has no ring numbers: the dot-product method needs a ring-organised scan (Velodyne or simulated)</source>
         <translation>klatka nie ma numerów pierścieni: metoda iloczynów skalarnych wymaga skanu uporządkowanego w pierścienie (Velodyne lub symulowanego)</translation>
-    </message>
-    <message>
-        <source>a point has no valid ring number: the dot-product method needs a ring-organised scan</source>
-        <translation>punkt nie ma prawidłowego numeru pierścienia: metoda iloczynów skalarnych wymaga skanu uporządkowanego w pierścienie</translation>
     </message>
     <message>
         <source>empty frame</source>
@@ -581,6 +830,14 @@
         <source>no ground plane: the ground candidates are collinear</source>
         <translation>brak płaszczyzny gruntu: kandydaci na grunt są współliniowi</translation>
     </message>
+    <message>
+        <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no point of the frame has a ring number</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::GroundGpf</name>
@@ -593,8 +850,173 @@
         <translation>klatka zawiera współrzędne NaN lub nieskończone</translation>
     </message>
     <message>
-        <source>no ground plane: every segment's seeds are fewer than 3 or collinear</source>
+        <source>no ground plane: every segment&apos;s seeds are fewer than 3 or collinear</source>
         <translation>brak płaszczyzny gruntu: w każdym segmencie są mniej niż 3 punkty startowe lub są one współliniowe</translation>
+    </message>
+</context>
+<context>
+    <name>lb::GroundPlaneRansac</name>
+    <message>
+        <source>frame has NaN or infinite coordinates</source>
+        <translation type="unfinished">klatka zawiera współrzędne NaN lub nieskończone</translation>
+    </message>
+    <message>
+        <source>fewer than 3 points with a return: no plane can be fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no ground plane: every sample was collinear or outside the axis constraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::GroundZones</name>
+    <message>
+        <source>empty frame</source>
+        <translation type="unfinished">pusta klatka</translation>
+    </message>
+    <message>
+        <source>frame has NaN or infinite coordinates</source>
+        <translation type="unfinished">klatka zawiera współrzędne NaN lub nieskończone</translation>
+    </message>
+    <message>
+        <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no point lies between min_range and max_range of the sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::Hdf5</name>
+    <message>
+        <source>missing dataset &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a dataset (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; must be %2, not %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; must be one-dimensional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read dataset &apos;%1&apos; (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;objects&apos; is not a dataset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; must be one-dimensional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; is too long</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read dataset &apos;objects&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: group %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>format_version %1 is not supported (1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing group /frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>/frames is not a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot list /frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;origin&apos; must be [x, y, z]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not an HDF5 file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open as HDF5 (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: frame %2 does not exist (%3 frames)</source>
+        <translation type="unfinished">%1: klatka %2 nie istnieje (klatek: %3)</translation>
+    </message>
+    <message>
+        <source>%1: the deflate level must be 0–9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this HDF5 library has no deflate filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the file (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create group /frames (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: group %2: %3 labels for %4 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the group (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write dataset &apos;objects&apos; (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the file (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -616,7 +1038,7 @@
         <translation>nie znaleziono płaszczyzny gruntu (najlepsza płaszczyzna przechodzi przez czujnik)</translation>
     </message>
     <message>
-        <source>no ground plane found (the best plane is tilted more than ground_max_tilt from the sensor's z axis)</source>
+        <source>no ground plane found (the best plane is tilted more than ground_max_tilt from the sensor&apos;s z axis)</source>
         <translation>nie znaleziono płaszczyzny gruntu (najlepsza płaszczyzna jest nachylona względem osi z czujnika o więcej niż ground_max_tilt)</translation>
     </message>
     <message>
@@ -657,6 +1079,10 @@
     <message>
         <source>%1: %2 of %3 points have NaN or infinite coordinates</source>
         <translation>%1: %2 z %3 punktów ma współrzędne NaN lub nieskończone</translation>
+    </message>
+    <message>
+        <source>%1: read error after %2 of %3 points</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -927,6 +1353,14 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>Session report written to %1</source>
         <translation>Raport sesji zapisano w %1</translation>
     </message>
+    <message>
+        <source>Playback paused while labeling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the frame)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::LabelEdit</name>
@@ -1013,6 +1447,46 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>Recover labels</source>
         <translation>Odzyskaj etykiety</translation>
     </message>
+    <message numerus="yes">
+        <source>Erase %Ln point(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %Ln point(s) as %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Change %Ln point label(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Create %1 object %2 (%Ln point(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Delete %1 object %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit %1 object %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::LabelTools</name>
@@ -1036,12 +1510,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: plik etykiet ma %2 punktów, a jego klatka %3</translation>
     </message>
     <message>
-        <source>%1: expected a map with an 'objects:' list</source>
-        <translation>%1: oczekiwano mapy z listą 'objects:'</translation>
+        <source>%1: expected a map with an &apos;objects:&apos; list</source>
+        <translation>%1: oczekiwano mapy z listą &apos;objects:&apos;</translation>
     </message>
     <message>
-        <source>%1: 'objects' must be a list</source>
-        <translation>%1: 'objects' musi być listą</translation>
+        <source>%1: &apos;objects&apos; must be a list</source>
+        <translation>%1: &apos;objects&apos; musi być listą</translation>
     </message>
     <message>
         <source>%1: each object must be a map</source>
@@ -1063,24 +1537,24 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>EVLR %1 z %2 jest ucięty przez koniec pliku</translation>
     </message>
     <message>
-        <source>VLR %1 of %2 runs into the point data (the header's VLR count or point offset is wrong)</source>
+        <source>VLR %1 of %2 runs into the point data (the header&apos;s VLR count or point offset is wrong)</source>
         <translation>VLR %1 z %2 zachodzi na dane punktów (liczba VLR w nagłówku lub przesunięcie danych punktów jest błędne)</translation>
     </message>
     <message>
-        <source>EVLR %1 ('%2' %3) claims %4 bytes, more than the file holds</source>
-        <translation>EVLR %1 ('%2' %3) deklaruje %4 bajtów, więcej niż zawiera plik</translation>
+        <source>EVLR %1 (&apos;%2&apos; %3) claims %4 bytes, more than the file holds</source>
+        <translation>EVLR %1 (&apos;%2&apos; %3) deklaruje %4 bajtów, więcej niż zawiera plik</translation>
     </message>
     <message>
-        <source>VLR %1 ('%2' %3) claims %4 bytes and runs into the point data</source>
-        <translation>VLR %1 ('%2' %3) deklaruje %4 bajtów i zachodzi na dane punktów</translation>
+        <source>VLR %1 (&apos;%2&apos; %3) claims %4 bytes and runs into the point data</source>
+        <translation>VLR %1 (&apos;%2&apos; %3) deklaruje %4 bajtów i zachodzi na dane punktów</translation>
     </message>
     <message>
         <source>empty file</source>
         <translation>pusty plik</translation>
     </message>
     <message>
-        <source>not a LAS file (no 'LASF' signature)</source>
-        <translation>to nie jest plik LAS (brak sygnatury 'LASF')</translation>
+        <source>not a LAS file (no &apos;LASF&apos; signature)</source>
+        <translation>to nie jest plik LAS (brak sygnatury &apos;LASF&apos;)</translation>
     </message>
     <message>
         <source>truncated: %1 bytes, but a LAS header alone needs %2</source>
@@ -1430,34 +1904,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>&amp;Odtwarzanie</translation>
     </message>
     <message>
-        <source>&amp;Play / Pause</source>
-        <translation>&amp;Odtwórz / wstrzymaj</translation>
-    </message>
-    <message>
-        <source>&amp;Next Frame</source>
-        <translation>&amp;Następna klatka</translation>
-    </message>
-    <message>
-        <source>Ctrl+Right</source>
-        <translation>Ctrl+Right</translation>
-    </message>
-    <message>
-        <source>P&amp;revious Frame</source>
-        <translation>&amp;Poprzednia klatka</translation>
-    </message>
-    <message>
-        <source>Ctrl+Left</source>
-        <translation>Ctrl+Left</translation>
-    </message>
-    <message>
-        <source>&amp;First Frame</source>
-        <translation>P&amp;ierwsza klatka</translation>
-    </message>
-    <message>
-        <source>Ctrl+Home</source>
-        <translation>Ctrl+Home</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>Pomo&amp;c</translation>
     </message>
@@ -1468,10 +1914,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
-    </message>
-    <message>
-        <source>%1 – LidarBench</source>
-        <translation>%1 – LidarBench</translation>
     </message>
     <message>
         <source>Opened %1</source>
@@ -1544,6 +1986,33 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
             <numerusform>%n punkty</numerusform>
             <numerusform>%n punktów</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>&amp;Messages…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] – LidarBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::MessagePanel</name>
+    <message>
+        <source>All Messages…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dismiss</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No messages in this session.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1651,10 +2120,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Maksymalna liczba iteracji</translation>
     </message>
     <message>
-        <source>RANSAC iterations.</source>
-        <translation>Liczba iteracji RANSAC.</translation>
-    </message>
-    <message>
         <source>Plane normal axis</source>
         <translation>Oś normalnej płaszczyzny</translation>
     </message>
@@ -1707,7 +2172,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Próg kroku na zewnątrz</translation>
     </message>
     <message>
-        <source>Each step between consecutive points of a column must move outward (horizontal distance from the sensor) by more than this; walls and poles fail it. Default measured on sim:crane_yard: same candidate precision from -0.05 to 0.02 m, recall falls above it (a nose-down sensor's near-field rings advance only about 5 cm).</source>
+        <source>Each step between consecutive points of a column must move outward (horizontal distance from the sensor) by more than this; walls and poles fail it. Default measured on sim:crane_yard: same candidate precision from -0.05 to 0.02 m, recall falls above it (a nose-down sensor&apos;s near-field rings advance only about 5 cm).</source>
         <translation>Każdy krok między kolejnymi punktami kolumny musi przesuwać się na zewnątrz (odległość pozioma od czujnika) o więcej niż ta wartość; ściany i słupy tego warunku nie spełniają. Wartość domyślna zmierzona na sim:crane_yard: ta sama precyzja kandydatów od -0.05 do 0.02 m, powyżej spada czułość (pierścienie bliskiego pola czujnika pochylonego w dół przesuwają się tylko o ok. 5 cm).</translation>
     </message>
     <message>
@@ -1715,7 +2180,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Szerokość kolumny</translation>
     </message>
     <message>
-        <source>Azimuth width of a firing column; 0 takes the scan's own azimuth step (median spacing of the fullest ring).</source>
+        <source>Azimuth width of a firing column; 0 takes the scan&apos;s own azimuth step (median spacing of the fullest ring).</source>
         <translation>Szerokość azymutalna kolumny pomiarowej; 0 oznacza własny krok azymutu skanu (mediana odstępów w najpełniejszym pierścieniu).</translation>
     </message>
     <message>
@@ -1739,7 +2204,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Współczynnik inlierów RANSAC</translation>
     </message>
     <message>
-        <source>RANSAC stops early once this fraction of the candidates lies on one plane. Default 0.9, just below the candidates' ground share on sim:crane_yard.</source>
+        <source>RANSAC stops early once this fraction of the candidates lies on one plane. Default 0.9, just below the candidates&apos; ground share on sim:crane_yard.</source>
         <translation>RANSAC kończy się wcześniej, gdy taki ułamek kandydatów leży na jednej płaszczyźnie. Domyślnie 0.9, tuż poniżej udziału gruntu wśród kandydatów na sim:crane_yard.</translation>
     </message>
     <message>
@@ -1827,7 +2292,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Odległość inlierów RANSAC od płaszczyzny gruntu (w artykule: d_gmin).</translation>
     </message>
     <message>
-        <source>Maximum RANSAC iterations (800 as in the authors' published node); the fast variant stops early once 99.9 % confidence is reached.</source>
+        <source>Maximum RANSAC iterations (800 as in the authors&apos; published node); the fast variant stops early once 99.9 % confidence is reached.</source>
         <translation>Maksymalna liczba iteracji RANSAC (800, jak w węźle opublikowanym przez autorów); wariant szybki kończy wcześniej po osiągnięciu ufności 99.9 %.</translation>
     </message>
     <message>
@@ -1835,7 +2300,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Maksymalne nachylenie gruntu</translation>
     </message>
     <message>
-        <source>A plane whose normal is farther than this from the sensor's z axis is not ground (the mount tilts about 26 degrees): the frame then has no ground.</source>
+        <source>A plane whose normal is farther than this from the sensor&apos;s z axis is not ground (the mount tilts about 26 degrees): the frame then has no ground.</source>
         <translation>Płaszczyzna, której normalna odchyla się od osi z czujnika o więcej niż ta wartość, nie jest gruntem (mocowanie jest nachylone o ok. 26 stopni): klatka nie ma wtedy gruntu.</translation>
     </message>
     <message>
@@ -1967,7 +2432,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Minimum x prostopadłościanu</translation>
     </message>
     <message>
-        <source>PassThrough keeps points with x above this (sensor frame). Default 0 m: only what is ahead (the URG-04LX's 240-degree fan also sees the wall behind).</source>
+        <source>PassThrough keeps points with x above this (sensor frame). Default 0 m: only what is ahead (the URG-04LX&apos;s 240-degree fan also sees the wall behind).</source>
         <translation>PassThrough zachowuje punkty o x powyżej tej wartości (układ czujnika). Domyślnie 0 m: tylko to, co z przodu (wachlarz 240 stopni URG-04LX widzi też ścianę z tyłu).</translation>
     </message>
     <message>
@@ -1979,7 +2444,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Maksimum x prostopadłościanu</translation>
     </message>
     <message>
-        <source>PassThrough keeps points with x below this (sensor frame). Default 4 m, the URG-04LX's range.</source>
+        <source>PassThrough keeps points with x below this (sensor frame). Default 4 m, the URG-04LX&apos;s range.</source>
         <translation>PassThrough zachowuje punkty o x poniżej tej wartości (układ czujnika). Domyślnie 4 m, zasięg URG-04LX.</translation>
     </message>
     <message>
@@ -2039,7 +2504,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Oś normalnej podłogi</translation>
     </message>
     <message>
-        <source>The floor's normal must lie within eps_angle of this sensor axis (SACMODEL_PERPENDICULAR_PLANE: a plane parallel to the ground).</source>
+        <source>The floor&apos;s normal must lie within eps_angle of this sensor axis (SACMODEL_PERPENDICULAR_PLANE: a plane parallel to the ground).</source>
         <translation>Normalna podłogi musi odchylać się od tej osi czujnika o nie więcej niż eps_angle (SACMODEL_PERPENDICULAR_PLANE: płaszczyzna równoległa do gruntu).</translation>
     </message>
     <message>
@@ -2055,7 +2520,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Próg odległości podłogi</translation>
     </message>
     <message>
-        <source>Maximum distance of a floor point from the RANSAC plane. Default 0.02 m, twice the URG-04LX's 1 cm range noise.</source>
+        <source>Maximum distance of a floor point from the RANSAC plane. Default 0.02 m, twice the URG-04LX&apos;s 1 cm range noise.</source>
         <translation>Maksymalna odległość punktu podłogi od płaszczyzny RANSAC. Domyślnie 0.02 m, dwukrotność szumu odległości URG-04LX (1 cm).</translation>
     </message>
     <message>
@@ -2071,7 +2536,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Najbliższe punkty</translation>
     </message>
     <message>
-        <source>The median of this many off-floor points nearest to the sensor is the object's position.</source>
+        <source>The median of this many off-floor points nearest to the sensor is the object&apos;s position.</source>
         <translation>Mediana tylu najbliższych czujnikowi punktów spoza podłogi jest położeniem obiektu.</translation>
     </message>
     <message>
@@ -2083,7 +2548,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Odniesienie wysokości</translation>
     </message>
     <message>
-        <source>terrain: height above the lowest point of the point's terrain cell; absolute: the frame's z (origin included).</source>
+        <source>terrain: height above the lowest point of the point&apos;s terrain cell; absolute: the frame&apos;s z (origin included).</source>
         <translation>terrain: wysokość nad najniższym punktem komórki terenu, w której leży punkt; absolute: współrzędna z klatki (łącznie z początkiem układu).</translation>
     </message>
     <message>
@@ -2119,7 +2584,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Warstwy wysokości</translation>
     </message>
     <message>
-        <source>k-means of the band's heights into this many layers, one Hough transform each.</source>
+        <source>k-means of the band&apos;s heights into this many layers, one Hough transform each.</source>
         <translation>Grupowanie k-means wysokości w paśmie na tyle warstw, z osobną transformacją Hougha dla każdej.</translation>
     </message>
     <message>
@@ -2167,7 +2632,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Woksel podpróbkowania</translation>
     </message>
     <message>
-        <source>Uniform subsampling: one point (the one nearest the centre) per cubic voxel of this size; every point takes its voxel's decision. Default 0.5 m, measured on sim:powerline with k: F1 0.981 (0.25 m with k 20: 0.975 at 8x the time).</source>
+        <source>Uniform subsampling: one point (the one nearest the centre) per cubic voxel of this size; every point takes its voxel&apos;s decision. Default 0.5 m, measured on sim:powerline with k: F1 0.981 (0.25 m with k 20: 0.975 at 8x the time).</source>
         <translation>Równomierne podpróbkowanie: jeden punkt (najbliższy środka) na sześcienny woksel tego rozmiaru; każdy punkt przejmuje decyzję swojego woksela. Domyślnie 0.5 m, zmierzone na sim:powerline razem z k: F1 0.981 (0.25 m przy k 20: 0.975 w 8-krotnie dłuższym czasie).</translation>
     </message>
     <message>
@@ -2191,7 +2656,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Próg liniowości</translation>
     </message>
     <message>
-        <source>A point is power line when (λ1 − λ2) / λ1 of its neighbourhood exceeds this (the paper's 0.79).</source>
+        <source>A point is power line when (λ1 − λ2) / λ1 of its neighbourhood exceeds this (the paper&apos;s 0.79).</source>
         <translation>Punkt należy do linii energetycznej, gdy (λ1 − λ2) / λ1 jego otoczenia przekracza tę wartość (w artykule 0.79).</translation>
     </message>
     <message>
@@ -2202,83 +2667,374 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>RANSAC iterations. Default 1000: the plane is found well before on sim:powerline.</source>
         <translation>Liczba iteracji RANSAC. Domyślnie 1000: na sim:powerline płaszczyzna zostaje znaleziona znacznie wcześniej.</translation>
     </message>
+    <message>
+        <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation type="unfinished">Czujnik</translation>
+    </message>
+    <message>
+        <source>Level on the ground plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum tilt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Outer radius of the last zone; farther points are left unlabeled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 1 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 2 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 3 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 3 (it runs to max_range).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowest points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane refits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elevation margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grade allowance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Object share above an arc</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reflection depth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::ParameterRow</name>
+    <message>
+        <source>Actions for this parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset to Default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range %1 to %2%3, step %4; default %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The slider moves on a log scale.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arrow keys and the wheel on the slider move one step.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Parameters</name>
     <message>
-        <source>parameter '%1' is not set</source>
-        <translation>parametr '%1' nie jest ustawiony</translation>
+        <source>parameter &apos;%1&apos; is not set</source>
+        <translation>parametr &apos;%1&apos; nie jest ustawiony</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a number</source>
-        <translation>parametr '%1' nie jest liczbą</translation>
+        <source>parameter &apos;%1&apos; is not a number</source>
+        <translation>parametr &apos;%1&apos; nie jest liczbą</translation>
     </message>
     <message>
-        <source>parameter '%1' is not an integer</source>
-        <translation>parametr '%1' nie jest liczbą całkowitą</translation>
+        <source>parameter &apos;%1&apos; is not an integer</source>
+        <translation>parametr &apos;%1&apos; nie jest liczbą całkowitą</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a boolean</source>
-        <translation>parametr '%1' nie jest wartością logiczną</translation>
+        <source>parameter &apos;%1&apos; is not a boolean</source>
+        <translation>parametr &apos;%1&apos; nie jest wartością logiczną</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a choice</source>
-        <translation>parametr '%1' nie jest parametrem wyboru</translation>
+        <source>parameter &apos;%1&apos; is not a choice</source>
+        <translation>parametr &apos;%1&apos; nie jest parametrem wyboru</translation>
     </message>
     <message>
-        <source>unknown parameter '%1' (known: %2)</source>
-        <translation>nieznany parametr '%1' (znane: %2)</translation>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation>nieznany parametr &apos;%1&apos; (znane: %2)</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not a number</source>
-        <translation>parametr '%1': '%2' nie jest liczbą</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not a number</source>
+        <translation>parametr &apos;%1&apos;: &apos;%2&apos; nie jest liczbą</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not an integer</source>
-        <translation>parametr '%1': '%2' nie jest liczbą całkowitą</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not an integer</source>
+        <translation>parametr &apos;%1&apos;: &apos;%2&apos; nie jest liczbą całkowitą</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not true or false</source>
-        <translation>parametr '%1': '%2' nie jest wartością true ani false</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not true or false</source>
+        <translation>parametr &apos;%1&apos;: &apos;%2&apos; nie jest wartością true ani false</translation>
     </message>
     <message>
-        <source>parameter '%1' must be a number</source>
-        <translation>parametr '%1' musi być liczbą</translation>
+        <source>parameter &apos;%1&apos; must be a number</source>
+        <translation>parametr &apos;%1&apos; musi być liczbą</translation>
     </message>
     <message>
-        <source>parameter '%1' = %2 is out of range %3</source>
-        <translation>parametr '%1' = %2 jest poza zakresem %3</translation>
+        <source>parameter &apos;%1&apos; = %2 is out of range %3</source>
+        <translation>parametr &apos;%1&apos; = %2 jest poza zakresem %3</translation>
     </message>
     <message>
-        <source>parameter '%1' must be an integer</source>
-        <translation>parametr '%1' musi być liczbą całkowitą</translation>
+        <source>parameter &apos;%1&apos; must be an integer</source>
+        <translation>parametr &apos;%1&apos; musi być liczbą całkowitą</translation>
     </message>
     <message>
-        <source>parameter '%1' must be true or false</source>
-        <translation>parametr '%1' musi mieć wartość true lub false</translation>
+        <source>parameter &apos;%1&apos; must be true or false</source>
+        <translation>parametr &apos;%1&apos; musi mieć wartość true lub false</translation>
     </message>
     <message>
-        <source>parameter '%1' = '%2' is not one of: %3</source>
-        <translation>parametr '%1' = '%2' nie jest żadną z wartości: %3</translation>
+        <source>parameter &apos;%1&apos; = &apos;%2&apos; is not one of: %3</source>
+        <translation>parametr &apos;%1&apos; = &apos;%2&apos; nie jest żadną z wartości: %3</translation>
     </message>
     <message>
-        <source>--set expects key=value, got '%1'</source>
-        <translation>--set oczekuje key=value, otrzymano '%1'</translation>
+        <source>--set expects key=value, got &apos;%1&apos;</source>
+        <translation>--set oczekuje key=value, otrzymano &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
     <name>lb::Pcd</name>
     <message>
-        <source>header line %1: %2 '%3' is not a valid count</source>
-        <translation>wiersz nagłówka %1: %2 '%3' nie jest prawidłową liczbą</translation>
+        <source>header line %1: %2 &apos;%3&apos; is not a valid count</source>
+        <translation>wiersz nagłówka %1: %2 &apos;%3&apos; nie jest prawidłową liczbą</translation>
     </message>
     <message>
         <source>empty file</source>
         <translation>pusty plik</translation>
     </message>
     <message>
-        <source>not a PCD file (expected a VERSION or FIELDS header line, found '%1')</source>
-        <translation>to nie jest plik PCD (oczekiwano wiersza nagłówka VERSION lub FIELDS, znaleziono '%1')</translation>
+        <source>not a PCD file (expected a VERSION or FIELDS header line, found &apos;%1&apos;)</source>
+        <translation>to nie jest plik PCD (oczekiwano wiersza nagłówka VERSION lub FIELDS, znaleziono &apos;%1&apos;)</translation>
     </message>
     <message>
         <source>header line %1: WIDTH needs one value</source>
@@ -2301,12 +3057,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>wiersz nagłówka %1: DATA wymaga ascii, binary lub binary_compressed</translation>
     </message>
     <message>
-        <source>header line %1: unknown DATA '%2' (expected ascii, binary or binary_compressed)</source>
-        <translation>wiersz nagłówka %1: nieznane DATA '%2' (oczekiwano ascii, binary lub binary_compressed)</translation>
+        <source>header line %1: unknown DATA &apos;%2&apos; (expected ascii, binary or binary_compressed)</source>
+        <translation>wiersz nagłówka %1: nieznane DATA &apos;%2&apos; (oczekiwano ascii, binary lub binary_compressed)</translation>
     </message>
     <message>
-        <source>header line %1: unknown header entry '%2'</source>
-        <translation>wiersz nagłówka %1: nieznany wpis nagłówka '%2'</translation>
+        <source>header line %1: unknown header entry &apos;%2&apos;</source>
+        <translation>wiersz nagłówka %1: nieznany wpis nagłówka &apos;%2&apos;</translation>
     </message>
     <message>
         <source>no DATA line: the header is truncated or this is not a PCD file</source>
@@ -2329,16 +3085,16 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>COUNT ma %1 wpisów dla %2 FIELDS</translation>
     </message>
     <message>
-        <source>field '%1' has unknown TYPE '%2' (expected I, U or F)</source>
-        <translation>pole '%1' ma nieznany TYPE '%2' (oczekiwano I, U lub F)</translation>
+        <source>field &apos;%1&apos; has unknown TYPE &apos;%2&apos; (expected I, U or F)</source>
+        <translation>pole &apos;%1&apos; ma nieznany TYPE &apos;%2&apos; (oczekiwano I, U lub F)</translation>
     </message>
     <message>
-        <source>field '%1' has TYPE %2 with SIZE %3, which is not supported (I and U take 1, 2, 4 or 8 bytes, F takes 4 or 8)</source>
-        <translation>pole '%1' ma TYPE %2 z SIZE %3, co nie jest obsługiwane (I i U zajmują 1, 2, 4 lub 8 bajtów, F zajmuje 4 lub 8)</translation>
+        <source>field &apos;%1&apos; has TYPE %2 with SIZE %3, which is not supported (I and U take 1, 2, 4 or 8 bytes, F takes 4 or 8)</source>
+        <translation>pole &apos;%1&apos; ma TYPE %2 z SIZE %3, co nie jest obsługiwane (I i U zajmują 1, 2, 4 lub 8 bajtów, F zajmuje 4 lub 8)</translation>
     </message>
     <message>
-        <source>field '%1' has an invalid COUNT '%2'</source>
-        <translation>pole '%1' ma nieprawidłowe COUNT '%2'</translation>
+        <source>field &apos;%1&apos; has an invalid COUNT &apos;%2&apos;</source>
+        <translation>pole &apos;%1&apos; ma nieprawidłowe COUNT &apos;%2&apos;</translation>
     </message>
     <message>
         <source>the header has neither WIDTH nor POINTS</source>
@@ -2389,8 +3145,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>punkt %1: %2 wartości, oczekiwano %3</translation>
     </message>
     <message>
-        <source>point %1: '%2' is not a number</source>
-        <translation>punkt %1: '%2' nie jest liczbą</translation>
+        <source>point %1: &apos;%2&apos; is not a number</source>
+        <translation>punkt %1: &apos;%2&apos; nie jest liczbą</translation>
     </message>
     <message>
         <source>truncated: the file ends after %1 of %2 points</source>
@@ -2402,6 +3158,45 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
 </context>
 <context>
+    <name>lb::PlaybackController</name>
+    <message>
+        <source>&amp;Play / Pause</source>
+        <translation type="unfinished">&amp;Odtwórz / wstrzymaj</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation type="unfinished">&amp;Następna klatka</translation>
+    </message>
+    <message>
+        <source>Ctrl+Right</source>
+        <translation type="unfinished">Ctrl+Right</translation>
+    </message>
+    <message>
+        <source>P&amp;revious Frame</source>
+        <translation type="unfinished">&amp;Poprzednia klatka</translation>
+    </message>
+    <message>
+        <source>Ctrl+Left</source>
+        <translation type="unfinished">Ctrl+Left</translation>
+    </message>
+    <message>
+        <source>&amp;First Frame</source>
+        <translation type="unfinished">P&amp;ierwsza klatka</translation>
+    </message>
+    <message>
+        <source>Ctrl+Home</source>
+        <translation type="unfinished">Ctrl+Home</translation>
+    </message>
+    <message>
+        <source>&amp;Last Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+End</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::PlotsPanel</name>
     <message>
         <source>Stage times</source>
@@ -2410,14 +3205,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>TP / FN / FP per frame</source>
         <translation>TP / FN / FP na klatkę</translation>
-    </message>
-    <message numerus="yes">
-        <source>Stage times over %n frame(s)</source>
-        <translation>
-            <numerusform>Czasy etapów z %n klatki</numerusform>
-            <numerusform>Czasy etapów z %n klatek</numerusform>
-            <numerusform>Czasy etapów z %n klatek</numerusform>
-        </translation>
     </message>
     <message>
         <source>ms</source>
@@ -2467,14 +3254,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>region of %1+ channels (not applied)</source>
         <translation>obszar %1+ kanałów (niezastosowany)</translation>
     </message>
-    <message numerus="yes">
-        <source>Objects over %n frame(s)</source>
-        <translation>
-            <numerusform>Obiekty z %n klatki</numerusform>
-            <numerusform>Obiekty z %n klatek</numerusform>
-            <numerusform>Obiekty z %n klatek</numerusform>
-        </translation>
-    </message>
     <message>
         <source>x in the sensor frame (m)</source>
         <translation>x w układzie czujnika (m)</translation>
@@ -2495,6 +3274,10 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>sensor</source>
         <translation>czujnik</translation>
     </message>
+    <message>
+        <source> — boxes left to right: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Plugin</name>
@@ -2511,10 +3294,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Płaszczyzna gruntu (RANSAC)</translation>
     </message>
     <message>
-        <source>The ground step of the idler and nearest-obstacle papers: PCL SACSegmentation with SACMODEL_PLANE (or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground.</source>
-        <translation>Etap wykrywania gruntu z artykułów o podporach krążników i najbliższej przeszkodzie: PCL SACSegmentation z SACMODEL_PLANE (lub SACMODEL_PERPENDICULAR_PLANE, gdy podano oś); inliery płaszczyzny są gruntem.</translation>
-    </message>
-    <message>
         <source>Ground by height threshold</source>
         <translation>Grunt według progu wysokości</translation>
     </message>
@@ -2527,15 +3306,11 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Grunt według iloczynów skalarnych kolumn pomiarowych</translation>
     </message>
     <message>
-        <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers (Velodyne VLP-16, HDL-32E, VLP-32C, or the simulator). Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation>Algorytm 1 z artykułu o filtracji gruntu dla żurawia przeładunkowego (filtracja gruntu w czasie rzeczywistym na rzadkich danych LIDAR). Każda kolumna pomiarowa (jeden punkt na pierścień przy danym azymucie) jest rzutowana na swoją płaszczyznę pionową (odległość pozioma na zewnątrz, wysokość) i przechodzona na zewnątrz od najniższego pierścienia: wektory jednostkowe kolejnych punktów, ich iloczyny skalarne przechowywane w pamięci trzech ostatnich; dopóki suma przekracza threshold_val, a każdy krok przesuwa się na zewnątrz o więcej niż x_thresh, punkty są gruntem, w przeciwnym razie przejście się przerywa. Po pełnym obrocie do kandydatów dopasowywana jest płaszczyzna RANSAC (num_iter, thresh_dist, wczesne zakończenie przy inlier_ratio); gruntem jest każdy punkt w odległości do thresh_dist od niej (ransac_scope all) lub tylko leżący na niej kandydaci (candidates). Wymaga numerów pierścieni (Velodyne VLP-16, HDL-32E, VLP-32C lub symulator). Wartości domyślne, których artykuł nie podaje, zmierzono na sim:crane_yard (zob. README, Plugins).</translation>
-    </message>
-    <message>
         <source>Ground plane fitting (Zermas et al.)</source>
         <translation>Dopasowanie płaszczyzny gruntu (Zermas i in.)</translation>
     </message>
     <message>
-        <source>Ground plane fitting of Zermas, Izzat and Papanikolopoulos (ICRA 2017), the comparator [7] of the loader-crane paper. The cloud is cut into n_segs segments along x (equal point counts); in each, the lowest point representative (LPR) is the mean height of the n_lpr lowest points, the initial seeds are the points below LPR + th_seeds, and n_iter times a plane is fitted to the current ground (least squares: normal = smallest eigenvector of the covariance) and the ground becomes every point of the segment whose distance from the plane is below th_dist. Defaults are the paper's (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</source>
+        <source>Ground plane fitting of Zermas, Izzat and Papanikolopoulos (ICRA 2017), the comparator [7] of the loader-crane paper. The cloud is cut into n_segs segments along x (equal point counts); in each, the lowest point representative (LPR) is the mean height of the n_lpr lowest points, the initial seeds are the points below LPR + th_seeds, and n_iter times a plane is fitted to the current ground (least squares: normal = smallest eigenvector of the covariance) and the ground becomes every point of the segment whose distance from the plane is below th_dist. Defaults are the paper&apos;s (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</source>
         <translation>Dopasowanie płaszczyzny gruntu według Zermasa, Izzata i Papanikolopoulosa (ICRA 2017), metoda porównawcza [7] z artykułu o żurawiu przeładunkowym. Chmura jest dzielona na n_segs segmentów wzdłuż x (równe liczby punktów); w każdym reprezentant najniższych punktów (LPR) to średnia wysokość n_lpr najniższych punktów, początkowe punkty startowe to punkty poniżej LPR + th_seeds, a następnie n_iter razy do bieżącego gruntu dopasowywana jest płaszczyzna (metoda najmniejszych kwadratów: normalna = wektor własny kowariancji o najmniejszej wartości własnej) i gruntem staje się każdy punkt segmentu, którego odległość od płaszczyzny jest mniejsza niż th_dist. Wartości domyślne pochodzą z artykułu (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</translation>
     </message>
     <message>
@@ -2543,15 +3318,15 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Podpory krążników (histogramy gęstości)</translation>
     </message>
     <message>
-        <source>Jakubiak and Delicat, 'Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot' (Appl. Sci. 2024): crop and RANSAC ground alignment, density histograms H_XY (local maxima along X) and H_YZ (elongated cells) with their set difference, Euclidean clustering and a dimension classifier; one idler_support object per accepted cluster. Two implementations behind 'variant': 'faithful' uses PCL as the paper did, 'fast' our own grids and an early-exit RANSAC (same objects within 5 cm, see README).</source>
-        <translation>Jakubiak i Delicat, 'Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot' (Appl. Sci. 2024): przycięcie i wyrównanie do gruntu metodą RANSAC, histogramy gęstości H_XY (lokalne maksima wzdłuż X) i H_YZ (wydłużone komórki) wraz z ich różnicą zbiorów, klastrowanie euklidesowe i klasyfikator wymiarów; jeden obiekt idler_support na każdy zaakceptowany klaster. Dwie implementacje wybierane parametrem 'variant': 'faithful' używa PCL tak jak artykuł, 'fast' – własnych siatek i RANSAC z wczesnym zakończeniem (te same obiekty z dokładnością do 5 cm, zob. README).</translation>
+        <source>Jakubiak and Delicat, &apos;Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot&apos; (Appl. Sci. 2024): crop and RANSAC ground alignment, density histograms H_XY (local maxima along X) and H_YZ (elongated cells) with their set difference, Euclidean clustering and a dimension classifier; one idler_support object per accepted cluster. Two implementations behind &apos;variant&apos;: &apos;faithful&apos; uses PCL as the paper did, &apos;fast&apos; our own grids and an early-exit RANSAC (same objects within 5 cm, see README).</source>
+        <translation>Jakubiak i Delicat, &apos;Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot&apos; (Appl. Sci. 2024): przycięcie i wyrównanie do gruntu metodą RANSAC, histogramy gęstości H_XY (lokalne maksima wzdłuż X) i H_YZ (wydłużone komórki) wraz z ich różnicą zbiorów, klastrowanie euklidesowe i klasyfikator wymiarów; jeden obiekt idler_support na każdy zaakceptowany klaster. Dwie implementacje wybierane parametrem &apos;variant&apos;: &apos;faithful&apos; używa PCL tak jak artykuł, &apos;fast&apos; – własnych siatek i RANSAC z wczesnym zakończeniem (te same obiekty z dokładnością do 5 cm, zob. README).</translation>
     </message>
     <message>
         <source>Nearest object (median of the nearest points)</source>
         <translation>Najbliższy obiekt (mediana najbliższych punktów)</translation>
     </message>
     <message>
-        <source>The nearest-object localisation paper's pipeline, with PCL as the paper used it: a PassThrough box, StatisticalOutlierRemoval (mean_k, std_mul), a RANSAC floor parallel to the ground (SACMODEL_PERPENDICULAR_PLANE about axis within eps_angle), a kd-tree of the off-floor points and the median of the k_nearest (25) points nearest to the sensor: one obstacle object (box = bounds of those points) and the scalar distance (from the sensor to the median, metres; distance_xy horizontally). Values the paper does not give were measured on sim:room (see README, Plugins).</source>
+        <source>The nearest-object localisation paper&apos;s pipeline, with PCL as the paper used it: a PassThrough box, StatisticalOutlierRemoval (mean_k, std_mul), a RANSAC floor parallel to the ground (SACMODEL_PERPENDICULAR_PLANE about axis within eps_angle), a kd-tree of the off-floor points and the median of the k_nearest (25) points nearest to the sensor: one obstacle object (box = bounds of those points) and the scalar distance (from the sensor to the median, metres; distance_xy horizontally). Values the paper does not give were measured on sim:room (see README, Plugins).</source>
         <translation>Potok z artykułu o lokalizacji najbliższego obiektu, z PCL użytym tak jak w artykule: prostopadłościan PassThrough, StatisticalOutlierRemoval (mean_k, std_mul), podłoga RANSAC równoległa do gruntu (SACMODEL_PERPENDICULAR_PLANE wokół osi axis w granicach eps_angle), kd-drzewo punktów spoza podłogi i mediana k_nearest (25) punktów najbliższych czujnikowi: jeden obiekt obstacle (prostopadłościan = granice tych punktów) i skalarna odległość distance (od czujnika do mediany, w metrach; distance_xy w poziomie). Wartości, których artykuł nie podaje, zmierzono na sim:room (zob. README, Plugins).</translation>
     </message>
     <message>
@@ -2578,6 +3353,22 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>Terrain slope of the airborne power-line paper: a RANSAC plane ax+by+cz+d=0 (PCL SACMODEL_PLANE) is fitted to the scan; the slope angle θ = arccos(|c| / ‖(a,b,c)‖) is reported as the scalar slope_deg and the plane as an overlay. Plane inliers are ground, every other point is other. The distance threshold and iteration count, which the paper does not give, were measured on sim:powerline (see README, Plugins).</source>
         <translation>Nachylenie terenu z artykułu o lotniczym wykrywaniu linii energetycznych: do skanu dopasowywana jest płaszczyzna RANSAC ax+by+cz+d=0 (PCL SACMODEL_PLANE); kąt nachylenia θ = arccos(|c| / ‖(a,b,c)‖) jest podawany jako wartość skalarna slope_deg, a płaszczyzna jako nakładka. Inliery płaszczyzny są gruntem, każdy inny punkt ma klasę other. Próg odległości i liczbę iteracji, których artykuł nie podaje, zmierzono na sim:powerline (zob. README, Plugins).</translation>
     </message>
+    <message>
+        <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground by concentric zones (region-wise planes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::PluginMetadata</name>
@@ -2586,8 +3377,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: wartość domyślna ma błędny typ</translation>
     </message>
     <message>
-        <source>%1: unknown type '%2'</source>
-        <translation>%1: nieznany typ '%2'</translation>
+        <source>%1: unknown type &apos;%2&apos;</source>
+        <translation>%1: nieznany typ &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: numeric parameters need min and max</source>
@@ -2598,28 +3389,52 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: min &gt; max</translation>
     </message>
     <message>
-        <source>%1: a choice needs 'choices'</source>
-        <translation>%1: parametr wyboru wymaga 'choices'</translation>
+        <source>%1: a choice needs &apos;choices&apos;</source>
+        <translation>%1: parametr wyboru wymaga &apos;choices&apos;</translation>
     </message>
     <message>
         <source>%1: default is invalid: %2</source>
         <translation>%1: wartość domyślna jest nieprawidłowa: %2</translation>
     </message>
     <message>
-        <source>%1: metadata key 'api' must be an integer</source>
-        <translation>%1: klucz metadanych 'api' musi być liczbą całkowitą</translation>
+        <source>%1: metadata key &apos;api&apos; must be an integer</source>
+        <translation>%1: klucz metadanych &apos;api&apos; musi być liczbą całkowitą</translation>
     </message>
     <message>
-        <source>%1: parameter '%2' appears twice</source>
-        <translation>%1: parametr '%2' występuje dwukrotnie</translation>
+        <source>%1: parameter &apos;%2&apos; appears twice</source>
+        <translation>%1: parametr &apos;%2&apos; występuje dwukrotnie</translation>
     </message>
     <message>
         <source>%1: invalid metadata JSON: %2</source>
         <translation>%1: nieprawidłowy JSON metadanych: %2</translation>
     </message>
     <message>
-        <source>%1: metadata key '%2' must be a non-empty string</source>
-        <translation>%1: klucz metadanych '%2' musi być niepustym napisem</translation>
+        <source>%1: metadata key &apos;%2&apos; must be a non-empty string</source>
+        <translation>%1: klucz metadanych &apos;%2&apos; musi być niepustym napisem</translation>
+    </message>
+    <message>
+        <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: metadata key &apos;requires&apos; must be a list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2633,16 +3448,16 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: pominięto: %2</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin '%2' uses API %3, this LidarBench provides API %4</source>
-        <translation>%1: pominięto: wtyczka '%2' używa API %3, a ten LidarBench udostępnia API %4</translation>
+        <source>%1: skipped: plugin &apos;%2&apos; uses API %3, this LidarBench provides API %4</source>
+        <translation>%1: pominięto: wtyczka &apos;%2&apos; używa API %3, a ten LidarBench udostępnia API %4</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin '%2' is disabled</source>
-        <translation>%1: pominięto: wtyczka '%2' jest wyłączona</translation>
+        <source>%1: skipped: plugin &apos;%2&apos; is disabled</source>
+        <translation>%1: pominięto: wtyczka &apos;%2&apos; jest wyłączona</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin id '%2' is already provided by %3</source>
-        <translation>%1: pominięto: identyfikator wtyczki '%2' jest już dostarczany przez %3</translation>
+        <source>%1: skipped: plugin id &apos;%2&apos; is already provided by %3</source>
+        <translation>%1: pominięto: identyfikator wtyczki &apos;%2&apos; jest już dostarczany przez %3</translation>
     </message>
     <message>
         <source>%1: skipped: cannot load: %2</source>
@@ -2661,12 +3476,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: pominięto: jej konstruktor zgłosił wyjątek</translation>
     </message>
     <message>
-        <source>unknown algorithm '%1' (available: %2)</source>
-        <translation>nieznany algorytm '%1' (dostępne: %2)</translation>
+        <source>unknown algorithm &apos;%1&apos; (available: %2)</source>
+        <translation>nieznany algorytm &apos;%1&apos; (dostępne: %2)</translation>
     </message>
     <message>
-        <source>algorithm '%1' could not be created: %2</source>
-        <translation>nie można utworzyć algorytmu '%1': %2</translation>
+        <source>algorithm &apos;%1&apos; could not be created: %2</source>
+        <translation>nie można utworzyć algorytmu &apos;%1&apos;: %2</translation>
     </message>
 </context>
 <context>
@@ -2676,95 +3491,95 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>pusty plik</translation>
     </message>
     <message>
-        <source>not a PLY file (the first line must be 'ply')</source>
-        <translation>to nie jest plik PLY (pierwszy wiersz musi brzmieć 'ply')</translation>
+        <source>not a PLY file (the first line must be &apos;ply&apos;)</source>
+        <translation>to nie jest plik PLY (pierwszy wiersz musi brzmieć &apos;ply&apos;)</translation>
     </message>
     <message>
-        <source>header line %1: 'format' needs a type and a version</source>
-        <translation>wiersz nagłówka %1: 'format' wymaga typu i wersji</translation>
+        <source>header line %1: &apos;format&apos; needs a type and a version</source>
+        <translation>wiersz nagłówka %1: &apos;format&apos; wymaga typu i wersji</translation>
     </message>
     <message>
-        <source>header line %1: unknown format '%2'</source>
-        <translation>wiersz nagłówka %1: nieznany format '%2'</translation>
+        <source>header line %1: unknown format &apos;%2&apos;</source>
+        <translation>wiersz nagłówka %1: nieznany format &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>header line %1: 'element' needs a name and a count</source>
-        <translation>wiersz nagłówka %1: 'element' wymaga nazwy i liczby</translation>
+        <source>header line %1: &apos;element&apos; needs a name and a count</source>
+        <translation>wiersz nagłówka %1: &apos;element&apos; wymaga nazwy i liczby</translation>
     </message>
     <message>
-        <source>header line %1: element '%2' has an invalid count '%3'</source>
-        <translation>wiersz nagłówka %1: element '%2' ma nieprawidłową liczbę '%3'</translation>
+        <source>header line %1: element &apos;%2&apos; has an invalid count &apos;%3&apos;</source>
+        <translation>wiersz nagłówka %1: element &apos;%2&apos; ma nieprawidłową liczbę &apos;%3&apos;</translation>
     </message>
     <message>
-        <source>header line %1: 'property' before any 'element'</source>
-        <translation>wiersz nagłówka %1: 'property' przed jakimkolwiek 'element'</translation>
+        <source>header line %1: &apos;property&apos; before any &apos;element&apos;</source>
+        <translation>wiersz nagłówka %1: &apos;property&apos; przed jakimkolwiek &apos;element&apos;</translation>
     </message>
     <message>
-        <source>header line %1: list count type '%2' must be an integer type</source>
-        <translation>wiersz nagłówka %1: typ licznika listy '%2' musi być typem całkowitym</translation>
+        <source>header line %1: list count type &apos;%2&apos; must be an integer type</source>
+        <translation>wiersz nagłówka %1: typ licznika listy &apos;%2&apos; musi być typem całkowitym</translation>
     </message>
     <message>
-        <source>header line %1: unknown property type '%2'</source>
-        <translation>wiersz nagłówka %1: nieznany typ właściwości '%2'</translation>
+        <source>header line %1: unknown property type &apos;%2&apos;</source>
+        <translation>wiersz nagłówka %1: nieznany typ właściwości &apos;%2&apos;</translation>
     </message>
     <message>
         <source>header line %1: malformed property line</source>
         <translation>wiersz nagłówka %1: nieprawidłowy wiersz property</translation>
     </message>
     <message>
-        <source>header line %1: unknown header keyword '%2'</source>
-        <translation>wiersz nagłówka %1: nieznane słowo kluczowe nagłówka '%2'</translation>
+        <source>header line %1: unknown header keyword &apos;%2&apos;</source>
+        <translation>wiersz nagłówka %1: nieznane słowo kluczowe nagłówka &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>no 'end_header': the header is truncated</source>
-        <translation>brak 'end_header': nagłówek jest ucięty</translation>
+        <source>no &apos;end_header&apos;: the header is truncated</source>
+        <translation>brak &apos;end_header&apos;: nagłówek jest ucięty</translation>
     </message>
     <message>
-        <source>the header has no 'format' line</source>
-        <translation>nagłówek nie ma wiersza 'format'</translation>
+        <source>the header has no &apos;format&apos; line</source>
+        <translation>nagłówek nie ma wiersza &apos;format&apos;</translation>
     </message>
     <message>
-        <source>truncated: element '%1' announces %2 items of at least %3 bytes but only %4 bytes remain</source>
-        <translation>plik ucięty: element '%1' zapowiada %2 pozycji po co najmniej %3 bajtów, ale pozostało tylko %4 bajtów</translation>
+        <source>truncated: element &apos;%1&apos; announces %2 items of at least %3 bytes but only %4 bytes remain</source>
+        <translation>plik ucięty: element &apos;%1&apos; zapowiada %2 pozycji po co najmniej %3 bajtów, ale pozostało tylko %4 bajtów</translation>
     </message>
     <message>
-        <source>element '%1': negative list length</source>
-        <translation>element '%1': ujemna długość listy</translation>
+        <source>element &apos;%1&apos;: negative list length</source>
+        <translation>element &apos;%1&apos;: ujemna długość listy</translation>
     </message>
     <message>
-        <source>truncated inside element '%1'</source>
-        <translation>plik ucięty wewnątrz elementu '%1'</translation>
+        <source>truncated inside element &apos;%1&apos;</source>
+        <translation>plik ucięty wewnątrz elementu &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>truncated: element '%1' announces %2 items but the %3 bytes of ASCII data cannot hold them</source>
-        <translation>plik ucięty: element '%1' zapowiada %2 pozycji, ale %3 bajtów danych ASCII nie może ich pomieścić</translation>
+        <source>truncated: element &apos;%1&apos; announces %2 items but the %3 bytes of ASCII data cannot hold them</source>
+        <translation>plik ucięty: element &apos;%1&apos; zapowiada %2 pozycji, ale %3 bajtów danych ASCII nie może ich pomieścić</translation>
     </message>
     <message>
-        <source>truncated: the file ends inside element '%1'</source>
-        <translation>plik ucięty: plik kończy się wewnątrz elementu '%1'</translation>
+        <source>truncated: the file ends inside element &apos;%1&apos;</source>
+        <translation>plik ucięty: plik kończy się wewnątrz elementu &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>line %1: '%2' is not a number</source>
-        <translation>wiersz %1: '%2' nie jest liczbą</translation>
+        <source>line %1: &apos;%2&apos; is not a number</source>
+        <translation>wiersz %1: &apos;%2&apos; nie jest liczbą</translation>
     </message>
     <message>
-        <source>element '%1': invalid list length</source>
-        <translation>element '%1': nieprawidłowa długość listy</translation>
+        <source>element &apos;%1&apos;: invalid list length</source>
+        <translation>element &apos;%1&apos;: nieprawidłowa długość listy</translation>
     </message>
     <message>
-        <source>no 'vertex' element</source>
-        <translation>brak elementu 'vertex'</translation>
+        <source>no &apos;vertex&apos; element</source>
+        <translation>brak elementu &apos;vertex&apos;</translation>
     </message>
 </context>
 <context>
     <name>lb::Pose</name>
     <message>
-        <source>%1: expected x,y,z,roll,pitch,yaw (6 numbers), got '%2'</source>
-        <translation>%1: oczekiwano x,y,z,roll,pitch,yaw (6 liczb), otrzymano '%2'</translation>
+        <source>%1: expected x,y,z,roll,pitch,yaw (6 numbers), got &apos;%2&apos;</source>
+        <translation>%1: oczekiwano x,y,z,roll,pitch,yaw (6 liczb), otrzymano &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a number</source>
-        <translation>%1: '%2' nie jest liczbą</translation>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1: &apos;%2&apos; nie jest liczbą</translation>
     </message>
 </context>
 <context>
@@ -2863,12 +3678,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: zestaw parametrów to mapa {plugin, version, parameters}</translation>
     </message>
     <message>
-        <source>%1: preset is for plugin '%2', not '%3'</source>
-        <translation>%1: zestaw parametrów jest dla wtyczki '%2', a nie '%3'</translation>
+        <source>%1: preset is for plugin &apos;%2&apos;, not &apos;%3&apos;</source>
+        <translation>%1: zestaw parametrów jest dla wtyczki &apos;%2&apos;, a nie &apos;%3&apos;</translation>
     </message>
     <message>
-        <source>%1: 'parameters' must be a map key: value</source>
-        <translation>%1: 'parameters' musi być mapą klucz: wartość</translation>
+        <source>%1: &apos;parameters&apos; must be a map key: value</source>
+        <translation>%1: &apos;parameters&apos; musi być mapą klucz: wartość</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -2940,8 +3755,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
 <context>
     <name>lb::Roi</name>
     <message>
-        <source>--roi '%1': %2</source>
-        <translation>--roi '%1': %2</translation>
+        <source>--roi &apos;%1&apos;: %2</source>
+        <translation>--roi &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>expected range:MIN-MAX in metres, e.g. range:0-5</source>
@@ -2960,8 +3775,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>oczekiwano box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX (6 liczb), otrzymano %1</translation>
     </message>
     <message>
-        <source>'%1' is not a number</source>
-        <translation>'%1' nie jest liczbą</translation>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation>&apos;%1&apos; nie jest liczbą</translation>
     </message>
     <message>
         <source>%1MIN is greater than %1MAX</source>
@@ -2980,8 +3795,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>nieznany obszar; użyj range:MIN-MAX, box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX lub channels&gt;=N</translation>
     </message>
     <message>
-        <source>--channel-segment '%1': %2</source>
-        <translation>--channel-segment '%1': %2</translation>
+        <source>--channel-segment &apos;%1&apos;: %2</source>
+        <translation>--channel-segment &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>expected ZLOW,ZHIGH in metres above the ground, e.g. 0,0.7</source>
@@ -2996,8 +3811,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>ZHIGH musi być większe niż ZLOW</translation>
     </message>
     <message>
-        <source>--roi '%1': needs the sensor's laser elevations; the source does not say which sensor it is, so give --sensor NAME --pose x,y,z,roll,pitch,yaw</source>
-        <translation>--roi '%1': wymaga kątów elewacji laserów czujnika; źródło nie określa, jaki to czujnik, więc podaj --sensor NAME --pose x,y,z,roll,pitch,yaw</translation>
+        <source>--roi &apos;%1&apos;: needs the sensor&apos;s laser elevations; the source does not say which sensor it is, so give --sensor NAME --pose x,y,z,roll,pitch,yaw</source>
+        <translation>--roi &apos;%1&apos;: wymaga kątów elewacji laserów czujnika; źródło nie określa, jaki to czujnik, więc podaj --sensor NAME --pose x,y,z,roll,pitch,yaw</translation>
     </message>
     <message>
         <source>channel grid: empty extent or cell size &lt;= 0</source>
@@ -3007,16 +3822,35 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
 <context>
     <name>lb::Runner</name>
     <message>
-        <source>%1: algorithm '%2' failed on frame %3: %4</source>
-        <translation>%1: algorytm '%2' zawiódł na klatce %3: %4</translation>
+        <source>%1: algorithm &apos;%2&apos; failed on frame %3: %4</source>
+        <translation>%1: algorytm &apos;%2&apos; zawiódł na klatce %3: %4</translation>
     </message>
     <message>
-        <source>algorithm '%1' returned %2 point classes for a frame of %3 points</source>
-        <translation>algorytm '%1' zwrócił %2 klas punktów dla klatki o %3 punktach</translation>
+        <source>algorithm &apos;%1&apos; returned %2 point classes for a frame of %3 points</source>
+        <translation>algorytm &apos;%1&apos; zwrócił %2 klas punktów dla klatki o %3 punktach</translation>
     </message>
     <message>
         <source>%1: holds frames/ (a source dataset); refusing to write predictions over its labels</source>
         <translation>%1: zawiera frames/ (źródłowy zbiór danych); predykcje nie zostaną zapisane w miejsce jego etykiet</translation>
+    </message>
+</context>
+<context>
+    <name>lb::ScanStructure</name>
+    <message>
+        <source>its coordinates are relative to a survey origin, not to a sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it has too few points with a return</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the elevations of its points do not cluster into laser rings</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3033,8 +3867,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
 <context>
     <name>lb::Sensor</name>
     <message>
-        <source>--sensor: unknown sensor '%1' (known: %2)</source>
-        <translation>--sensor: nieznany czujnik '%1' (znane: %2)</translation>
+        <source>--sensor: unknown sensor &apos;%1&apos; (known: %2)</source>
+        <translation>--sensor: nieznany czujnik &apos;%1&apos; (znane: %2)</translation>
     </message>
 </context>
 <context>
@@ -3048,40 +3882,40 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>'%1' must be a list of three numbers</source>
-        <translation>'%1' musi być listą trzech liczb</translation>
+        <source>&apos;%1&apos; must be a list of three numbers</source>
+        <translation>&apos;%1&apos; musi być listą trzech liczb</translation>
     </message>
     <message>
-        <source>not a session file (no 'lidarbench_session')</source>
-        <translation>to nie jest plik sesji (brak 'lidarbench_session')</translation>
+        <source>not a session file (no &apos;lidarbench_session&apos;)</source>
+        <translation>to nie jest plik sesji (brak &apos;lidarbench_session&apos;)</translation>
     </message>
     <message>
-        <source>unsupported session version '%1'</source>
-        <translation>nieobsługiwana wersja sesji '%1'</translation>
+        <source>unsupported session version &apos;%1&apos;</source>
+        <translation>nieobsługiwana wersja sesji &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'parameters' must be a map</source>
-        <translation>'parameters' musi być mapą</translation>
+        <source>&apos;parameters&apos; must be a map</source>
+        <translation>&apos;parameters&apos; musi być mapą</translation>
     </message>
     <message>
-        <source>'color' must be class, intensity, height, ring, prediction or errors</source>
-        <translation>'color' musi mieć wartość class, intensity, height, ring, prediction lub errors</translation>
+        <source>&apos;color&apos; must be class, intensity, height, ring, prediction or errors</source>
+        <translation>&apos;color&apos; musi mieć wartość class, intensity, height, ring, prediction lub errors</translation>
     </message>
     <message>
-        <source>'point_size' must be a number in [1, 20]</source>
-        <translation>'point_size' musi być liczbą z zakresu [1, 20]</translation>
+        <source>&apos;point_size&apos; must be a number in [1, 20]</source>
+        <translation>&apos;point_size&apos; musi być liczbą z zakresu [1, 20]</translation>
     </message>
     <message>
-        <source>'view' must be a map</source>
-        <translation>'view' musi być mapą</translation>
+        <source>&apos;view&apos; must be a map</source>
+        <translation>&apos;view&apos; musi być mapą</translation>
     </message>
     <message>
-        <source>unknown key '%1'</source>
-        <translation>nieznany klucz '%1'</translation>
+        <source>unknown key &apos;%1&apos;</source>
+        <translation>nieznany klucz &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'source' is missing</source>
-        <translation>brak 'source'</translation>
+        <source>&apos;source&apos; is missing</source>
+        <translation>brak &apos;source&apos;</translation>
     </message>
 </context>
 <context>
@@ -3110,8 +3944,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
 <context>
     <name>lb::Sim</name>
     <message>
-        <source>bad PLY element line '%1'</source>
-        <translation>błędny wiersz elementu PLY '%1'</translation>
+        <source>bad PLY element line &apos;%1&apos;</source>
+        <translation>błędny wiersz elementu PLY &apos;%1&apos;</translation>
     </message>
     <message>
         <source>the PLY header declares more elements than the file holds</source>
@@ -3138,8 +3972,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>plik siatki jest nieczytelny lub większy niż 1 GiB</translation>
     </message>
     <message>
-        <source>unknown mesh format '%1' (expected .ply, .obj or .stl)</source>
-        <translation>nieznany format siatki '%1' (oczekiwano .ply, .obj lub .stl)</translation>
+        <source>unknown mesh format &apos;%1&apos; (expected .ply, .obj or .stl)</source>
+        <translation>nieznany format siatki &apos;%1&apos; (oczekiwano .ply, .obj lub .stl)</translation>
     </message>
     <message>
         <source>cannot read the mesh: %1</source>
@@ -3178,56 +4012,48 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Embree: %1</translation>
     </message>
     <message>
-        <source>'options' must be a map of name: default or name: {default, min, max, description}</source>
-        <translation>'options' musi być mapą name: default lub name: {default, min, max, description}</translation>
+        <source>&apos;options&apos; must be a map of name: default or name: {default, min, max, description}</source>
+        <translation>&apos;options&apos; musi być mapą name: default lub name: {default, min, max, description}</translation>
     </message>
     <message>
-        <source>option names are lower-case words ([a-z][a-z0-9_]*), not '%1'</source>
-        <translation>nazwy opcji to słowa pisane małymi literami ([a-z][a-z0-9_]*), a nie '%1'</translation>
+        <source>option names are lower-case words ([a-z][a-z0-9_]*), not &apos;%1&apos;</source>
+        <translation>nazwy opcji to słowa pisane małymi literami ([a-z][a-z0-9_]*), a nie &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'%1' is an option of every sim: source; a scene cannot redefine it</source>
-        <translation>'%1' jest opcją każdego źródła sim:; scena nie może jej przedefiniować</translation>
+        <source>&apos;%1&apos; is an option of every sim: source; a scene cannot redefine it</source>
+        <translation>&apos;%1&apos; jest opcją każdego źródła sim:; scena nie może jej przedefiniować</translation>
     </message>
     <message>
-        <source>option '%1' needs min ≤ default ≤ max</source>
-        <translation>opcja '%1' wymaga min ≤ default ≤ max</translation>
+        <source>option &apos;%1&apos; needs min ≤ default ≤ max</source>
+        <translation>opcja &apos;%1&apos; wymaga min ≤ default ≤ max</translation>
     </message>
     <message>
         <source>%1: a scene file must be a map (name, options, sensor, primitives, …)</source>
         <translation>%1: plik sceny musi być mapą (name, options, sensor, primitives, …)</translation>
     </message>
     <message>
-        <source>missing key 'name'</source>
-        <translation>brak klucza 'name'</translation>
+        <source>missing key &apos;name&apos;</source>
+        <translation>brak klucza &apos;name&apos;</translation>
     </message>
     <message>
-        <source>unknown generator '%1' (expected %2)</source>
-        <translation>nieznany generator '%1' (oczekiwano %2)</translation>
+        <source>unknown generator &apos;%1&apos; (expected %2)</source>
+        <translation>nieznany generator &apos;%1&apos; (oczekiwano %2)</translation>
     </message>
     <message>
-        <source>'coordinates' must be sensor or world</source>
-        <translation>'coordinates' musi mieć wartość sensor lub world</translation>
+        <source>&apos;coordinates&apos; must be sensor or world</source>
+        <translation>&apos;coordinates&apos; musi mieć wartość sensor lub world</translation>
     </message>
     <message>
-        <source>%1: unknown option '%2' (options: %3)</source>
-        <translation>%1: nieznana opcja '%2' (opcje: %3)</translation>
+        <source>%1: unknown option &apos;%2&apos; (options: %3)</source>
+        <translation>%1: nieznana opcja &apos;%2&apos; (opcje: %3)</translation>
     </message>
     <message>
-        <source>%1: option '%2' = %3 is outside [%4, %5]</source>
-        <translation>%1: opcja '%2' = %3 jest poza zakresem [%4, %5]</translation>
+        <source>%1: option &apos;%2&apos; = %3 is outside [%4, %5]</source>
+        <translation>%1: opcja &apos;%2&apos; = %3 jest poza zakresem [%4, %5]</translation>
     </message>
     <message>
-        <source>missing key 'model' (a sensor name such as vlp16)</source>
-        <translation>brak klucza 'model' (nazwy czujnika, np. vlp16)</translation>
-    </message>
-    <message>
-        <source>use either 'keyframes' or 'velocity'/'yaw_rate'</source>
-        <translation>użyj albo 'keyframes', albo 'velocity'/'yaw_rate'</translation>
-    </message>
-    <message>
-        <source>'keyframes' must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation>'keyframes' musi być listą {t, x, y, z, roll, pitch, yaw}</translation>
+        <source>missing key &apos;model&apos; (a sensor name such as vlp16)</source>
+        <translation>brak klucza &apos;model&apos; (nazwy czujnika, np. vlp16)</translation>
     </message>
     <message>
         <source>each keyframe must be a map {t, x, y, z, roll, pitch, yaw}</source>
@@ -3242,16 +4068,16 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: nie ma takiego pliku sceny</translation>
     </message>
     <message>
-        <source>unknown scene '%1' (built in: %2; or a scene .yaml file)</source>
-        <translation>nieznana scena '%1' (wbudowane: %2; lub plik sceny .yaml)</translation>
+        <source>unknown scene &apos;%1&apos; (built in: %2; or a scene .yaml file)</source>
+        <translation>nieznana scena &apos;%1&apos; (wbudowane: %2; lub plik sceny .yaml)</translation>
     </message>
     <message>
         <source>%1: a scene file must be a map</source>
         <translation>%1: plik sceny musi być mapą</translation>
     </message>
     <message>
-        <source>%1: object '%2' already has class %3</source>
-        <translation>%1: obiekt '%2' ma już klasę %3</translation>
+        <source>%1: object &apos;%2&apos; already has class %3</source>
+        <translation>%1: obiekt &apos;%2&apos; ma już klasę %3</translation>
     </message>
     <message>
         <source>%1: more than %2 objects in one scene</source>
@@ -3270,116 +4096,116 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: trójkąt siatki odwołuje się do wierzchołka %2 z %3</translation>
     </message>
     <message>
-        <source>missing key '%1'</source>
-        <translation>brak klucza '%1'</translation>
+        <source>missing key &apos;%1&apos;</source>
+        <translation>brak klucza &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'%1' must be a map</source>
-        <translation>'%1' musi być mapą</translation>
+        <source>&apos;%1&apos; must be a map</source>
+        <translation>&apos;%1&apos; musi być mapą</translation>
     </message>
     <message>
-        <source>bad expression '%1': %2</source>
-        <translation>błędne wyrażenie '%1': %2</translation>
+        <source>bad expression &apos;%1&apos;: %2</source>
+        <translation>błędne wyrażenie &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <source>'%1' is not finite</source>
-        <translation>'%1' nie jest skończone</translation>
+        <source>&apos;%1&apos; is not finite</source>
+        <translation>&apos;%1&apos; nie jest skończone</translation>
     </message>
     <message>
-        <source>'%1' must be a number</source>
-        <translation>'%1' musi być liczbą</translation>
+        <source>&apos;%1&apos; must be a number</source>
+        <translation>&apos;%1&apos; musi być liczbą</translation>
     </message>
     <message>
-        <source>'%1' must be a finite number</source>
-        <translation>'%1' musi być liczbą skończoną</translation>
+        <source>&apos;%1&apos; must be a finite number</source>
+        <translation>&apos;%1&apos; musi być liczbą skończoną</translation>
     </message>
     <message>
-        <source>'%1' must be a number, not '%2'</source>
-        <translation>'%1' musi być liczbą, a nie '%2'</translation>
+        <source>&apos;%1&apos; must be a number, not &apos;%2&apos;</source>
+        <translation>&apos;%1&apos; musi być liczbą, a nie &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>'%1' must not be negative (got %2)</source>
-        <translation>'%1' nie może być ujemne (otrzymano %2)</translation>
+        <source>&apos;%1&apos; must not be negative (got %2)</source>
+        <translation>&apos;%1&apos; nie może być ujemne (otrzymano %2)</translation>
     </message>
     <message>
-        <source>'%1' must be positive (got %2)</source>
-        <translation>'%1' musi być dodatnie (otrzymano %2)</translation>
+        <source>&apos;%1&apos; must be positive (got %2)</source>
+        <translation>&apos;%1&apos; musi być dodatnie (otrzymano %2)</translation>
     </message>
     <message>
-        <source>'%1' must be an integer in [%2, %3]</source>
-        <translation>'%1' musi być liczbą całkowitą z zakresu [%2, %3]</translation>
+        <source>&apos;%1&apos; must be an integer in [%2, %3]</source>
+        <translation>&apos;%1&apos; musi być liczbą całkowitą z zakresu [%2, %3]</translation>
     </message>
     <message>
-        <source>'%1' must be a list of 3 numbers</source>
-        <translation>'%1' musi być listą 3 liczb</translation>
+        <source>&apos;%1&apos; must be a list of 3 numbers</source>
+        <translation>&apos;%1&apos; musi być listą 3 liczb</translation>
     </message>
     <message>
-        <source>'%1' must be a list of 2 numbers</source>
-        <translation>'%1' musi być listą 2 liczb</translation>
+        <source>&apos;%1&apos; must be a list of 2 numbers</source>
+        <translation>&apos;%1&apos; musi być listą 2 liczb</translation>
     </message>
     <message>
-        <source>'%1' must be a text</source>
-        <translation>'%1' musi być tekstem</translation>
+        <source>&apos;%1&apos; must be a text</source>
+        <translation>&apos;%1&apos; musi być tekstem</translation>
     </message>
     <message>
-        <source>'%1' must have positive components</source>
-        <translation>'%1' musi mieć dodatnie składowe</translation>
+        <source>&apos;%1&apos; must have positive components</source>
+        <translation>&apos;%1&apos; musi mieć dodatnie składowe</translation>
     </message>
     <message>
-        <source>'primitives' must be a list</source>
-        <translation>'primitives' musi być listą</translation>
+        <source>&apos;primitives&apos; must be a list</source>
+        <translation>&apos;primitives&apos; musi być listą</translation>
     </message>
     <message>
         <source>each primitive must be a map {type, class, …}</source>
         <translation>każdy prymityw musi być mapą {type, class, …}</translation>
     </message>
     <message>
-        <source>a primitive needs a 'type' (box, cylinder, cone, sphere, terrain, wire, mesh)</source>
-        <translation>prymityw wymaga 'type' (box, cylinder, cone, sphere, terrain, wire, mesh)</translation>
+        <source>a primitive needs a &apos;type&apos; (box, cylinder, cone, sphere, terrain, wire, mesh)</source>
+        <translation>prymityw wymaga &apos;type&apos; (box, cylinder, cone, sphere, terrain, wire, mesh)</translation>
     </message>
     <message>
-        <source>a primitive needs a 'class' (a name or id of the class table)</source>
-        <translation>prymityw wymaga 'class' (nazwy lub identyfikatora z tabeli klas)</translation>
+        <source>a primitive needs a &apos;class&apos; (a name or id of the class table)</source>
+        <translation>prymityw wymaga &apos;class&apos; (nazwy lub identyfikatora z tabeli klas)</translation>
     </message>
     <message>
-        <source>'reflectivity' must be within 0–10</source>
-        <translation>'reflectivity' musi mieścić się w zakresie 0–10</translation>
+        <source>&apos;reflectivity&apos; must be within 0–10</source>
+        <translation>&apos;reflectivity&apos; musi mieścić się w zakresie 0–10</translation>
     </message>
     <message>
-        <source>'from' and 'to' must differ</source>
-        <translation>'from' i 'to' muszą się różnić</translation>
+        <source>&apos;from&apos; and &apos;to&apos; must differ</source>
+        <translation>&apos;from&apos; i &apos;to&apos; muszą się różnić</translation>
     </message>
     <message>
-        <source>'base' and 'apex' must differ</source>
-        <translation>'base' i 'apex' muszą się różnić</translation>
+        <source>&apos;base&apos; and &apos;apex&apos; must differ</source>
+        <translation>&apos;base&apos; i &apos;apex&apos; muszą się różnić</translation>
     </message>
     <message>
-        <source>'size' must have positive components</source>
-        <translation>'size' musi mieć dodatnie składowe</translation>
+        <source>&apos;size&apos; must have positive components</source>
+        <translation>&apos;size&apos; musi mieć dodatnie składowe</translation>
     </message>
     <message>
-        <source>'slope' must be within ±80 degrees</source>
-        <translation>'slope' musi mieścić się w zakresie ±80 stopni</translation>
+        <source>&apos;slope&apos; must be within ±80 degrees</source>
+        <translation>&apos;slope&apos; musi mieścić się w zakresie ±80 stopni</translation>
     </message>
     <message>
-        <source>a mesh needs a 'file' (PLY, OBJ or STL)</source>
-        <translation>siatka wymaga 'file' (PLY, OBJ lub STL)</translation>
+        <source>a mesh needs a &apos;file&apos; (PLY, OBJ or STL)</source>
+        <translation>siatka wymaga &apos;file&apos; (PLY, OBJ lub STL)</translation>
     </message>
     <message>
-        <source>unknown primitive type '%1' (expected box, cylinder, cone, sphere, terrain, wire or mesh)</source>
-        <translation>nieznany typ prymitywu '%1' (oczekiwano box, cylinder, cone, sphere, terrain, wire lub mesh)</translation>
+        <source>unknown primitive type &apos;%1&apos; (expected box, cylinder, cone, sphere, terrain, wire or mesh)</source>
+        <translation>nieznany typ prymitywu &apos;%1&apos; (oczekiwano box, cylinder, cone, sphere, terrain, wire lub mesh)</translation>
     </message>
     <message>
-        <source>'%1' must not be negative</source>
-        <translation>'%1' nie może być ujemne</translation>
+        <source>&apos;%1&apos; must not be negative</source>
+        <translation>&apos;%1&apos; nie może być ujemne</translation>
     </message>
     <message>
-        <source>'%1' must be positive</source>
-        <translation>'%1' musi być dodatnie</translation>
+        <source>&apos;%1&apos; must be positive</source>
+        <translation>&apos;%1&apos; musi być dodatnie</translation>
     </message>
     <message>
-        <source>'product_id' must be a byte (0–255 or 0x00–0xff)</source>
-        <translation>'product_id' musi być bajtem (0–255 lub 0x00–0xff)</translation>
+        <source>&apos;product_id&apos; must be a byte (0–255 or 0x00–0xff)</source>
+        <translation>&apos;product_id&apos; musi być bajtem (0–255 lub 0x00–0xff)</translation>
     </message>
     <message>
         <source>the sensor does not match the %1 packet format (%2)</source>
@@ -3426,8 +4252,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>plik czujnika musi być mapą (name, kind, …)</translation>
     </message>
     <message>
-        <source>'kind' must be spinning, servo2d or mems, not '%1'</source>
-        <translation>'kind' musi mieć wartość spinning, servo2d lub mems, a nie '%1'</translation>
+        <source>&apos;kind&apos; must be spinning, servo2d or mems, not &apos;%1&apos;</source>
+        <translation>&apos;kind&apos; musi mieć wartość spinning, servo2d lub mems, a nie &apos;%1&apos;</translation>
     </message>
     <message>
         <source>rate needs min ≤ default ≤ max ≤ 1000 Hz</source>
@@ -3438,20 +4264,20 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>range wymaga 0 ≤ min &lt; max ≤ 100000 m</translation>
     </message>
     <message>
-        <source>'dropout' is a probability (0–1)</source>
-        <translation>'dropout' jest prawdopodobieństwem (0–1)</translation>
+        <source>&apos;dropout&apos; is a probability (0–1)</source>
+        <translation>&apos;dropout&apos; jest prawdopodobieństwem (0–1)</translation>
     </message>
     <message>
-        <source>'%1' does not apply to a %2 sensor</source>
-        <translation>'%1' nie dotyczy czujnika typu %2</translation>
+        <source>&apos;%1&apos; does not apply to a %2 sensor</source>
+        <translation>&apos;%1&apos; nie dotyczy czujnika typu %2</translation>
     </message>
     <message>
-        <source>'lasers_per_firing' must be 1–%1</source>
-        <translation>'lasers_per_firing' musi wynosić 1–%1</translation>
+        <source>&apos;lasers_per_firing&apos; must be 1–%1</source>
+        <translation>&apos;lasers_per_firing&apos; musi wynosić 1–%1</translation>
     </message>
     <message>
-        <source>'lasers' must be a non-empty list</source>
-        <translation>'lasers' musi być niepustą listą</translation>
+        <source>&apos;lasers&apos; must be a non-empty list</source>
+        <translation>&apos;lasers&apos; musi być niepustą listą</translation>
     </message>
     <message>
         <source>at most %1 lasers</source>
@@ -3462,32 +4288,32 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>każdy laser musi być mapą {elevation, …}</translation>
     </message>
     <message>
-        <source>'elevation' must be within (-90, 90) degrees</source>
-        <translation>'elevation' musi mieścić się w zakresie (-90, 90) stopni</translation>
+        <source>&apos;elevation&apos; must be within (-90, 90) degrees</source>
+        <translation>&apos;elevation&apos; musi mieścić się w zakresie (-90, 90) stopni</translation>
     </message>
     <message>
-        <source>'azimuth_offset' must be within [-180, 180] degrees</source>
-        <translation>'azimuth_offset' musi mieścić się w zakresie [-180, 180] stopni</translation>
+        <source>&apos;azimuth_offset&apos; must be within [-180, 180] degrees</source>
+        <translation>&apos;azimuth_offset&apos; musi mieścić się w zakresie [-180, 180] stopni</translation>
     </message>
     <message>
-        <source>'vertical_offset' must be within 1 m</source>
-        <translation>'vertical_offset' musi mieścić się w granicach 1 m</translation>
+        <source>&apos;vertical_offset&apos; must be within 1 m</source>
+        <translation>&apos;vertical_offset&apos; musi mieścić się w granicach 1 m</translation>
     </message>
     <message>
         <source>the laser fires outside its sequence (time_us must be within [0, sequence_us])</source>
         <translation>laser strzela poza swoją sekwencją (time_us musi mieścić się w zakresie [0, sequence_us])</translation>
     </message>
     <message>
-        <source>velodyne 'model' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>'model' Velodyne musi mieć wartość vlp16, vlp16_hires, hdl32e lub vlp32c</translation>
+        <source>velodyne &apos;model&apos; must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
+        <translation>&apos;model&apos; Velodyne musi mieć wartość vlp16, vlp16_hires, hdl32e lub vlp32c</translation>
     </message>
     <message>
         <source>a Velodyne data block holds 32 channels: firings_per_block × lasers must be 32</source>
         <translation>blok danych Velodyne zawiera 32 kanały: firings_per_block × lasers musi wynosić 32</translation>
     </message>
     <message>
-        <source>'fan' must be at most 360 degrees</source>
-        <translation>'fan' może wynosić co najwyżej 360 stopni</translation>
+        <source>&apos;fan&apos; must be at most 360 degrees</source>
+        <translation>&apos;fan&apos; może wynosić co najwyżej 360 stopni</translation>
     </message>
     <message>
         <source>servo needs -90 ≤ min ≤ max ≤ 90 degrees</source>
@@ -3498,28 +4324,28 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>pole widzenia musi mieścić się w 180° × 170°</translation>
     </message>
     <message>
-        <source>'columns' and 'rows' must be 1–100000</source>
-        <translation>'columns' i 'rows' muszą wynosić 1–100000</translation>
+        <source>&apos;columns&apos; and &apos;rows&apos; must be 1–100000</source>
+        <translation>&apos;columns&apos; i &apos;rows&apos; muszą wynosić 1–100000</translation>
     </message>
     <message>
-        <source>'pattern' must be raster or lissajous</source>
-        <translation>'pattern' musi mieć wartość raster lub lissajous</translation>
+        <source>&apos;pattern&apos; must be raster or lissajous</source>
+        <translation>&apos;pattern&apos; musi mieć wartość raster lub lissajous</translation>
     </message>
     <message>
         <source>%1 rays per frame (at most %2; lower the resolution or raise the rate)</source>
         <translation>%1 promieni na klatkę (co najwyżej %2; zmniejsz rozdzielczość lub zwiększ częstotliwość)</translation>
     </message>
     <message>
-        <source>unknown sensor '%1' (built in: %2; or a sensor .yaml file)</source>
-        <translation>nieznany czujnik '%1' (wbudowane: %2; lub plik czujnika .yaml)</translation>
+        <source>unknown sensor &apos;%1&apos; (built in: %2; or a sensor .yaml file)</source>
+        <translation>nieznany czujnik &apos;%1&apos; (wbudowane: %2; lub plik czujnika .yaml)</translation>
     </message>
     <message>
-        <source>option '%1' needs a number, not '%2'</source>
-        <translation>opcja '%1' wymaga liczby, a nie '%2'</translation>
+        <source>option &apos;%1&apos; needs a number, not &apos;%2&apos;</source>
+        <translation>opcja &apos;%1&apos; wymaga liczby, a nie &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>option '%1' = %2 is outside [%3, %4]</source>
-        <translation>opcja '%1' = %2 jest poza zakresem [%3, %4]</translation>
+        <source>option &apos;%1&apos; = %2 is outside [%3, %4]</source>
+        <translation>opcja &apos;%1&apos; = %2 jest poza zakresem [%3, %4]</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
@@ -3530,20 +4356,20 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>nie podano nazwy sceny (sim:conveyor, sim:powerline, sim:crane_yard, sim:room lub sim:FILE.yaml)</translation>
     </message>
     <message>
-        <source>'%1' is not key=value</source>
-        <translation>'%1' nie ma postaci key=value</translation>
+        <source>&apos;%1&apos; is not key=value</source>
+        <translation>&apos;%1&apos; nie ma postaci key=value</translation>
     </message>
     <message>
-        <source>option '%1' given twice</source>
-        <translation>opcja '%1' podana dwukrotnie</translation>
+        <source>option &apos;%1&apos; given twice</source>
+        <translation>opcja &apos;%1&apos; podana dwukrotnie</translation>
     </message>
     <message>
-        <source>'seed' must be a non-negative integer, not '%1'</source>
-        <translation>'seed' musi być nieujemną liczbą całkowitą, a nie '%1'</translation>
+        <source>&apos;seed&apos; must be a non-negative integer, not &apos;%1&apos;</source>
+        <translation>&apos;seed&apos; musi być nieujemną liczbą całkowitą, a nie &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'frames' must be a positive integer, not '%1'</source>
-        <translation>'frames' musi być dodatnią liczbą całkowitą, a nie '%1'</translation>
+        <source>&apos;frames&apos; must be a positive integer, not &apos;%1&apos;</source>
+        <translation>&apos;frames&apos; musi być dodatnią liczbą całkowitą, a nie &apos;%1&apos;</translation>
     </message>
     <message>
         <source>internal: the decoder produced frame %1 after %2 frames</source>
@@ -3568,6 +4394,38 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>simulator: frame %1 does not exist</source>
         <translation>symulator: klatka %1 nie istnieje</translation>
+    </message>
+    <message>
+        <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such trajectory file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3719,10 +4577,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Otwórz chmury punktów</translation>
     </message>
     <message>
-        <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.yaml *.yml);;All files (*)</source>
-        <translation>Chmury punktów i sesje (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.yaml *.yml);;Wszystkie pliki (*)</translation>
-    </message>
-    <message>
         <source>Open a dataset root</source>
         <translation>Otwórz katalog główny zbioru danych</translation>
     </message>
@@ -3731,8 +4585,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Otwórz nagranie z czujnika Velodyne</translation>
     </message>
     <message>
-        <source>Captures (*.pcap);;All files (*)</source>
-        <translation>Nagrania (*.pcap);;Wszystkie pliki (*)</translation>
+        <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3849,6 +4707,26 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>Slope angle estimation</source>
         <translation>Estymacja kąta nachylenia</translation>
     </message>
+    <message>
+        <source>Other (outside named stages)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Levelling on the ground plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Concentric zone model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region-wise plane fitting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region checks and labels</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::StageView</name>
@@ -3939,6 +4817,61 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>Frame %1: %2 points, %3 in the ROI, %4 detections</source>
         <translation>Klatka %1: punkty: %2, w ROI: %3, wykrycia: %4</translation>
     </message>
+    <message>
+        <source>Score all classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring all classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring %1 (the classes %2 predicts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::SweepPlots</name>
+    <message>
+        <source>best of the other parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished">średnia</translation>
+    </message>
+    <message>
+        <source>combinations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precision-recall of </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished">czułość</translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished">precyzja</translation>
+    </message>
+    <message>
+        <source>Pareto set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objective vs time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean total time per frame (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::TerrainSlope</name>
@@ -3966,18 +4899,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
 <context>
     <name>lb::Timeline</name>
     <message>
-        <source>Previous frame</source>
-        <translation>Poprzednia klatka</translation>
-    </message>
-    <message>
-        <source>Play / pause</source>
-        <translation>Odtwórz / wstrzymaj</translation>
-    </message>
-    <message>
-        <source>Next frame</source>
-        <translation>Następna klatka</translation>
-    </message>
-    <message>
         <source>Scrub through the recording</source>
         <translation>Przewijanie nagrania</translation>
     </message>
@@ -3994,20 +4915,40 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Szybkość odtwarzania w klatkach na sekundę</translation>
     </message>
     <message>
-        <source>%1 / %2</source>
-        <translation>%1 / %2</translation>
-    </message>
-    <message>
-        <source>%1 / ∞</source>
-        <translation>%1 / ∞</translation>
-    </message>
-    <message>
         <source>frame %1</source>
         <translation>klatka %1</translation>
     </message>
     <message>
         <source>dropped (slow processing) %1</source>
         <translation>pominięte (wolne przetwarzanie) %1</translation>
+    </message>
+    <message>
+        <source>First frame (Ctrl+Home)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous frame (Ctrl+Left)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play / pause (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next frame (Ctrl+Right)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last frame (Ctrl+End)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · %2 / %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · %2 / ∞</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -4047,6 +4988,591 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>%1 frames timed · %2 read · %3 dropped (processing slower than the source)</source>
         <translation>Zmierzone klatki: %1 · odczytane: %2 · pominięte: %3 (przetwarzanie wolniejsze niż źródło)</translation>
+    </message>
+    <message>
+        <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::Tune</name>
+    <message>
+        <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: an unbounded source needs --frames N</source>
+        <translation type="unfinished">%1: nieograniczone źródło wymaga --frames N</translation>
+    </message>
+    <message>
+        <source>%1: no part.json (not the output of sweep --shard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: missing (incomplete sweep part)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: truncated record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: no sweep parts given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and %2 are parts of different sweeps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: shard %2/%3 is out of range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: shard %2/%3 given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard %1/%2 of the sweep is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: combination %1 appears in two parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: the parts hold %1 of %2 combinations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unreadable sweep record near &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--split %1: %2 has %3 frames, too few to split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give at least one --vary KEY=…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: empty list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--max-ms must be positive</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--match-radius must be a positive number of metres</source>
+        <translation type="unfinished">--match-radius musi być dodatnią liczbą metrów</translation>
+    </message>
+    <message>
+        <source>--split must be a fraction between 0 and 1 (exclusive)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--split and --validate exclude each other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the number of validated combinations must be at least 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give at least one SOURCE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard I/N needs 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: more than %1 combinations; vary fewer values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: does not belong to this sweep; remove the work area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a range is LO:HI:STEP (three numbers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the step must be positive, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>LO is greater than HI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; must stay within [%2, %3]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 values; at most %2 per parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation type="unfinished">nieznany parametr &apos;%1&apos; (znane: %2)</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is varied twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty value in the list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value &apos;%1&apos; given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::TunePanel</name>
+    <message>
+        <source>Apply tuned parameters (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a plugin on the Algorithm panel first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a parameter to vary.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a source first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no frame on screen.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The session has no labeled frames yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Running %n combination(s)…</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Canceling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not eligible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 over two parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 against %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Canceled after %n combination(s); nothing was applied or written.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Combination %1 has not finished.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Algorithm panel already shows %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run a sweep first: there is no combination to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1 as %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Algorithm</source>
+        <translation type="unfinished">&amp;Algorytm</translation>
+    </message>
+    <message>
+        <source>&amp;Tune…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep one or two parameters and apply the best combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished">&amp;Edycja</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Vary:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;And:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points IoU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects accuracy TP / (TP + FN + FP)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>of</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Objective:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame on screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All frames of the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labeled frames of the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at most </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Frames:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid (every combination)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refine (grid, then halve the steps around the best)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no time budget</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combinations slower than this (mean total per frame) cannot be the best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Search:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Region:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run Sweep</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run every combination on the frames (Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Anuluj</translation>
+    </message>
+    <message>
+        <source>Stop the sweep; nothing is applied or written (Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%v / %m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a point or a cell to apply that combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a row to apply that combination to the Algorithm panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as &amp;Preset…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the selected combination (else the best) as a preset YAML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo %1 (Ctrl+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo %1 (Ctrl+Shift+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save preset</source>
+        <translation type="unfinished">Zapisz zestaw parametrów</translation>
+    </message>
+    <message>
+        <source>Presets (*.yaml)</source>
+        <translation type="unfinished">Zestawy parametrów (*.yaml)</translation>
+    </message>
+    <message>
+        <source>%1: a live source can only be tuned on the frame on screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the frame on screen has no labels to score against</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: an unbounded source needs a frame limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::TuneVaryRow</name>
+    <message>
+        <source>Range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A range from low to high (inclusive) in steps, or a list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowest value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Highest value (included when the steps reach it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step between values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>values, comma-separated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>— none —</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n value(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4088,12 +5614,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: klatka %2 odczytuje się inaczej niż przy otwarciu nagrania (czy plik został zmieniony?)</translation>
     </message>
     <message>
-        <source>--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>--model: '%1' musi mieć wartość vlp16, vlp16_hires, hdl32e lub vlp32c</translation>
+        <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
+        <translation>--model: &apos;%1&apos; musi mieć wartość vlp16, vlp16_hires, hdl32e lub vlp32c</translation>
     </message>
     <message>
-        <source>--return: '%1' must be strongest, last or dual</source>
-        <translation>--return: '%1' musi mieć wartość strongest, last lub dual</translation>
+        <source>--return: &apos;%1&apos; must be strongest, last or dual</source>
+        <translation>--return: &apos;%1&apos; musi mieć wartość strongest, last lub dual</translation>
     </message>
     <message>
         <source>--cut-angle must be in [0, 360)</source>
@@ -4116,8 +5642,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: nagranie zawiera tylko odbicia %2; dekodowane są te odbicia (--return %3 wymaga nagrania z podwójnym odbiciem)</translation>
     </message>
     <message>
-        <source>%1: '%2' is not an IPv4 address (a.b.c.d)</source>
-        <translation>%1: '%2' nie jest adresem IPv4 (a.b.c.d)</translation>
+        <source>%1: &apos;%2&apos; is not an IPv4 address (a.b.c.d)</source>
+        <translation>%1: &apos;%2&apos; nie jest adresem IPv4 (a.b.c.d)</translation>
     </message>
     <message>
         <source>%1: expected udp://ADDR:PORT (e.g. udp://0.0.0.0:2368)</source>
@@ -4175,20 +5701,28 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>%1: record %2 is damaged (%3), before any Velodyne data</source>
         <translation>%1: rekord %2 jest uszkodzony (%3), przed jakimikolwiek danymi Velodyne</translation>
     </message>
+    <message>
+        <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: laser_id %2 is out of range or repeated</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Yaml</name>
     <message>
-        <source>%1: '%2' must be %3</source>
-        <translation>%1: '%2' musi być %3</translation>
+        <source>%1: &apos;%2&apos; must be %3</source>
+        <translation>%1: &apos;%2&apos; musi być %3</translation>
     </message>
     <message>
-        <source>%1: unknown key '%2' (expected one of: %3)</source>
-        <translation>%1: nieznany klucz '%2' (oczekiwano jednego z: %3)</translation>
+        <source>%1: unknown key &apos;%2&apos; (expected one of: %3)</source>
+        <translation>%1: nieznany klucz &apos;%2&apos; (oczekiwano jednego z: %3)</translation>
     </message>
     <message>
-        <source>%1: missing key '%2'</source>
-        <translation>%1: brak klucza '%2'</translation>
+        <source>%1: missing key &apos;%2&apos;</source>
+        <translation>%1: brak klucza &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1:%2:%3: YAML syntax error: %4</source>
@@ -4202,8 +5736,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Wyświetl tę pomoc.</translation>
     </message>
     <message>
-        <source>usage: lidarbench-cli %1 (see 'lidarbench-cli %2 --help')</source>
-        <translation>użycie: lidarbench-cli %1 (zob. 'lidarbench-cli %2 --help')</translation>
+        <source>usage: lidarbench-cli %1 (see &apos;lidarbench-cli %2 --help&apos;)</source>
+        <translation>użycie: lidarbench-cli %1 (zob. &apos;lidarbench-cli %2 --help&apos;)</translation>
     </message>
     <message>
         <source>Set a parameter (repeatable).</source>
@@ -4226,10 +5760,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Odbicia Velodyne do zachowania: strongest, last lub dual.</translation>
     </message>
     <message>
-        <source>Velodyne model: vlp16, vlp16_hires, hdl32e or vlp32c.</source>
-        <translation>Model Velodyne: vlp16, vlp16_hires, hdl32e lub vlp32c.</translation>
-    </message>
-    <message>
         <source>Azimuth where rotations are split (degrees).</source>
         <translation>Azymut, przy którym dzielone są obroty (stopnie).</translation>
     </message>
@@ -4246,20 +5776,16 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>UDP na żywo: przyjmuj pakiety tylko z tego adresu.</translation>
     </message>
     <message>
-        <source>--%1: '%2' is not a number</source>
-        <translation>--%1: '%2' nie jest liczbą</translation>
+        <source>--%1: &apos;%2&apos; is not a number</source>
+        <translation>--%1: &apos;%2&apos; nie jest liczbą</translation>
     </message>
     <message>
-        <source>--%1: '%2' must be an integer in [%3, %4]</source>
-        <translation>--%1: '%2' musi być liczbą całkowitą z zakresu [%3, %4]</translation>
+        <source>--%1: &apos;%2&apos; must be an integer in [%3, %4]</source>
+        <translation>--%1: &apos;%2&apos; musi być liczbą całkowitą z zakresu [%3, %4]</translation>
     </message>
     <message>
-        <source>--return: '%1' must be strongest, last or dual</source>
-        <translation>--return: '%1' musi mieć wartość strongest, last lub dual</translation>
-    </message>
-    <message>
-        <source>--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>--model: '%1' musi mieć wartość vlp16, vlp16_hires, hdl32e lub vlp32c</translation>
+        <source>--return: &apos;%1&apos; must be strongest, last or dual</source>
+        <translation>--return: &apos;%1&apos; musi mieć wartość strongest, last lub dual</translation>
     </message>
     <message>
         <source>--cut-angle must be in [0, 360)</source>
@@ -4280,10 +5806,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>%1: an unbounded source needs --frames N</source>
         <translation>%1: nieograniczone źródło wymaga --frames N</translation>
-    </message>
-    <message>
-        <source>Output format: pcd, ply, las, bin or csv.</source>
-        <translation>Format wyjściowy: pcd, ply, las, bin lub csv.</translation>
     </message>
     <message>
         <source>convert: --format pcap is only written by simulate</source>
@@ -4330,8 +5852,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>brak pamięci</translation>
     </message>
     <message>
-        <source>unknown command '%1' (see --help)</source>
-        <translation>nieznane polecenie '%1' (zob. --help)</translation>
+        <source>unknown command &apos;%1&apos; (see --help)</source>
+        <translation>nieznane polecenie &apos;%1&apos; (zob. --help)</translation>
     </message>
     <message>
         <source>Usage: lidarbench-cli COMMAND [options]   (lidarbench-cli COMMAND --help for details)</source>
@@ -4342,10 +5864,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Polecenia:</translation>
     </message>
     <message>
-        <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), a dataset root, udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation>SOURCE to plik (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), katalog główny zbioru danych, udp://ADDR:PORT lub sim:NAME[?key=value&amp;...].</translation>
-    </message>
-    <message>
         <source>Exit codes: 0 success, 1 bad input or failure, 2 bad usage.</source>
         <translation>Kody wyjścia: 0 sukces, 1 błędne dane wejściowe lub niepowodzenie, 2 błędne użycie.</translation>
     </message>
@@ -4354,16 +5872,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Uruchom każdą klatkę R razy (domyślnie 1).</translation>
     </message>
     <message>
-        <source>Write the JSON report to F ('-' = standard output).</source>
-        <translation>Zapisz raport JSON do F ('-' = standardowe wyjście).</translation>
+        <source>Write the JSON report to F (&apos;-&apos; = standard output).</source>
+        <translation>Zapisz raport JSON do F (&apos;-&apos; = standardowe wyjście).</translation>
     </message>
     <message>
         <source>%1 on %2: %3 frames x %4 runs, %5 points per frame</source>
         <translation>%1 na %2: %3 klatek x %4 przebiegów, %5 punktów na klatkę</translation>
-    </message>
-    <message>
-        <source>throughput: %1 frames/s, %2 points/s (from the mean total stage time)</source>
-        <translation>przepustowość: %1 klatek/s, %2 punktów/s (na podstawie średniego łącznego czasu etapów)</translation>
     </message>
     <message>
         <source>Dataset root whose labels/ and objects/ are the truth.</source>
@@ -4390,12 +5904,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Poza czujnika x,y,z,roll,pitch,yaw (metry, stopnie).</translation>
     </message>
     <message>
-        <source>Write one CSV row per frame to F ('-' = standard output).</source>
-        <translation>Zapisz jeden wiersz CSV na klatkę do F ('-' = standardowe wyjście).</translation>
+        <source>Write one CSV row per frame to F (&apos;-&apos; = standard output).</source>
+        <translation>Zapisz jeden wiersz CSV na klatkę do F (&apos;-&apos; = standardowe wyjście).</translation>
     </message>
     <message>
-        <source>Write a Markdown report to F ('-' = standard output).</source>
-        <translation>Zapisz raport Markdown do F ('-' = standardowe wyjście).</translation>
+        <source>Write a Markdown report to F (&apos;-&apos; = standard output).</source>
+        <translation>Zapisz raport Markdown do F (&apos;-&apos; = standardowe wyjście).</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
@@ -4404,14 +5918,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>%1: not a labeled dataset root (it has no labels/ or objects/ directory)</source>
         <translation>%1: to nie jest katalog główny etykietowanego zbioru danych (brak katalogu labels/ lub objects/)</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation>%1: klatka %2 nie ma etykiet (labels/%3.label lub objects/%3.yaml)</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation>%1: klatka %2 nie ma etykiet; podaj --labels DIR (katalog główny etykietowanego zbioru danych)</translation>
     </message>
     <message>
         <source>%1 on %2: %3 frames</source>
@@ -4478,8 +5984,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>render: ta kompilacja nie ma renderera pozaekranowego (skonfigurowano z LB_BUILD_RENDER=OFF)</translation>
     </message>
     <message>
-        <source>--size: '%1' must be WxH with 16..8192 pixels per side, e.g. 1280x960</source>
-        <translation>--size: '%1' musi mieć postać WxH z 16..8192 pikselami na bok, np. 1280x960</translation>
+        <source>--size: &apos;%1&apos; must be WxH with 16..8192 pixels per side, e.g. 1280x960</source>
+        <translation>--size: &apos;%1&apos; musi mieć postać WxH z 16..8192 pikselami na bok, np. 1280x960</translation>
     </message>
     <message>
         <source>%1: no frame %2 arrived within 10 s</source>
@@ -4534,12 +6040,12 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>render: --out musi wskazywać plik .png</translation>
     </message>
     <message>
-        <source>--view: '%1' must be top, front, side or iso</source>
-        <translation>--view: '%1' musi mieć wartość top, front, side lub iso</translation>
+        <source>--view: &apos;%1&apos; must be top, front, side or iso</source>
+        <translation>--view: &apos;%1&apos; musi mieć wartość top, front, side lub iso</translation>
     </message>
     <message>
-        <source>--color: '%1' must be class, intensity, height, ring, prediction or errors</source>
-        <translation>--color: '%1' musi mieć wartość class, intensity, height, ring, prediction lub errors</translation>
+        <source>--color: &apos;%1&apos; must be class, intensity, height, ring, prediction or errors</source>
+        <translation>--color: &apos;%1&apos; musi mieć wartość class, intensity, height, ring, prediction lub errors</translation>
     </message>
     <message>
         <source>render: --set and --preset need --algo ALGO</source>
@@ -4562,8 +6068,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>%1: to nie jest katalog główny zbioru danych (brak labels/ lub objects/)</translation>
     </message>
     <message>
-        <source>--stage: '%1' is not a stage of %2</source>
-        <translation>--stage: '%1' nie jest etapem %2</translation>
+        <source>--stage: &apos;%1&apos; is not a stage of %2</source>
+        <translation>--stage: &apos;%1&apos; nie jest etapem %2</translation>
     </message>
     <message>
         <source>wrote %1 (%2x%3, %4 points, colour %5)</source>
@@ -4614,16 +6120,8 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Wyjściowy katalog główny zbioru danych (nie może jeszcze istnieć).</translation>
     </message>
     <message>
-        <source>Frame format: pcd (default), las, bin, csv, ply or pcap (Velodyne sensors).</source>
-        <translation>Format klatek: pcd (domyślnie), las, bin, csv, ply lub pcap (czujniki Velodyne).</translation>
-    </message>
-    <message>
-        <source>Random seed (default 0 or the scene's seed= option).</source>
+        <source>Random seed (default 0 or the scene&apos;s seed= option).</source>
         <translation>Ziarno losowe (domyślnie 0 lub opcja seed= sceny).</translation>
-    </message>
-    <message>
-        <source>Sensor: vlp16, vlp16_hires, hdl32e, vlp32c, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation>Czujnik: vlp16, vlp16_hires, hdl32e, vlp32c, hokuyo_urg04lx, mems_40x30 lub plik czujnika .yaml.</translation>
     </message>
     <message>
         <source>simulate: --scene NAME|FILE is required</source>
@@ -4638,11 +6136,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>simulate: --frames N jest wymagane</translation>
     </message>
     <message>
-        <source>simulate: --format must be pcd, las, bin, csv, ply or pcap</source>
-        <translation>simulate: --format musi mieć wartość pcd, las, bin, csv, ply lub pcap</translation>
-    </message>
-    <message>
-        <source>simulate: warning: KITTI .bin stores float coordinates; this scene's world origin costs them their precision (use las or pcd)</source>
+        <source>simulate: warning: KITTI .bin stores float coordinates; this scene&apos;s world origin costs them their precision (use las or pcd)</source>
         <translation>simulate: ostrzeżenie: KITTI .bin przechowuje współrzędne zmiennoprzecinkowe; początek układu świata tej sceny pozbawia je precyzji (użyj las lub pcd)</translation>
     </message>
     <message>
@@ -4685,6 +6179,318 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <source>%1: no frames: all %2 datagrams came from other senders and were rejected by --sensor-address</source>
         <translation>%1: brak klatek: wszystkie datagramy (%2) pochodziły od innych nadawców i zostały odrzucone przez --sensor-address</translation>
     </message>
+    <message>
+        <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: --shard needs a recording or simulated source, not a live stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--messages must be points or packets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>convert: --messages applies to --format mcap only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score every class (default: only the classes the plugin declares it predicts).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output directory for the merged result (must not exist yet).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: --out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: already exists; merge writes a new directory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is a sweep part, but this build has no sweep support</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merged %1 %2 parts -&gt; %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>record: --format must be pcap or mcap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no data packets were received</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ETA %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best: %1  objective %2  mean %3 ms per frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>train</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train vs validation (%1):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the first N frames of each source.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score the best combinations on these held-out sources (all up to the next option).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many of the best combinations to validate (default 5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run only the I-th of N disjoint parts of the combinations.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worker threads (default: all cores).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output directory.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print a JSON summary on standard output.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: --out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: plots skipped (this build has no offscreen renderer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: malformed frame evaluation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a frame evaluation has no frame index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: timing state lacks &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a JSON object (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: its frame range is not that of shard %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard %1 is given twice (%2 and %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a timing stage has no id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage point counts must be [stage, points] pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the part was made by %2 %3 but this installation has version %4</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::cli::commands</name>
@@ -4721,8 +6527,20 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Nagraj pakiety Velodyne na żywo do pliku pcap.</translation>
     </message>
     <message>
-        <source>Send a capture's packets at their recorded pace.</source>
+        <source>Send a capture&apos;s packets at their recorded pace.</source>
         <translation>Wyślij pakiety nagrania w zarejestrowanym tempie.</translation>
+    </message>
+    <message>
+        <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -4827,10 +6645,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Błędy (TP / FP / FN)</translation>
     </message>
     <message>
-        <source>Class</source>
-        <translation>Klasa</translation>
-    </message>
-    <message>
         <source>Class (no labels)</source>
         <translation>Klasa (brak etykiet)</translation>
     </message>
@@ -4847,10 +6661,6 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
         <translation>Pierścień</translation>
     </message>
     <message>
-        <source>Errors</source>
-        <translation>Błędy</translation>
-    </message>
-    <message>
         <source>Errors (no labels)</source>
         <translation>Błędy (brak etykiet)</translation>
     </message>
@@ -4861,6 +6671,22 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <message>
         <source>ignored</source>
         <translation>pomijane</translation>
+    </message>
+    <message>
+        <source>Labels: class (ground truth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels: class (from the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Algorithm output: predicted class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errors: algorithm output vs labels</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -27,7 +27,7 @@
         <translation>重置(&amp;R)</translation>
     </message>
     <message>
-        <source>Reset every parameter to the plugin's default</source>
+        <source>Reset every parameter to the plugin&apos;s default</source>
         <translation>将所有参数重置为插件的默认值</translation>
     </message>
     <message>
@@ -39,12 +39,18 @@
         <translation>在当前显示的帧上再次运行插件</translation>
     </message>
     <message>
-        <source>Range %1 to %2%3</source>
-        <translation>范围 %1 至 %2%3</translation>
-    </message>
-    <message>
         <source>no plugin selected</source>
         <translation>未选择插件</translation>
+    </message>
+    <message>
+        <source>Reset to Defaults</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -90,6 +96,213 @@
     </message>
 </context>
 <context>
+    <name>lb::Bag</name>
+    <message>
+        <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: mixes sqlite3 and MCAP files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no rosbag2_bagfile_information</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: lists no bag files</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: interpolation must be sequence or driver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no topic %2 (topics: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2, message %3: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2: frame %3 could not be decoded again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: topic %2 has %3 frames; there is no frame %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR message of %1 bytes has no encapsulation header</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished">%1：%2</translation>
+    </message>
+    <message>
+        <source>implausible uncompressed size %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>uncompressed chunk of %1 bytes claims %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrupt zstd chunk (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zstd chunk inflates to %1 bytes, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrupt lz4 chunk (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>zstd compression failed (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lz4 compression failed (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: field of %2 bytes runs past the record&apos;s end</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: corrupt MCAP at offset %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: message on unknown channel %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: write failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot create</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot rename into place (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PointCloud2 has no x, y and z fields</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such bag file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: message row %2 has disappeared</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: cannot open as sqlite3 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::BatchRun</name>
     <message>
         <source>Choose an algorithm first</source>
@@ -129,6 +342,20 @@
     </message>
 </context>
 <context>
+    <name>lb::Capabilities</name>
+    <message>
+        <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::ChartView</name>
+    <message>
+        <source>Open in Window</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::ClassPalette</name>
     <message>
         <source>Class</source>
@@ -150,8 +377,8 @@
 <context>
     <name>lb::ClassTable</name>
     <message>
-        <source>%1: expected a 'classes:' list</source>
-        <translation>%1：应为 'classes:' 列表</translation>
+        <source>%1: expected a &apos;classes:&apos; list</source>
+        <translation>%1：应为 &apos;classes:&apos; 列表</translation>
     </message>
     <message>
         <source>%1: each class must be a map {id, name, color, key}</source>
@@ -162,56 +389,56 @@
         <translation>%1：类别 id %2 超出 0–65535 范围</translation>
     </message>
     <message>
-        <source>%1: class name '%2' must be lower-case letters, digits and '_'</source>
-        <translation>%1：类别名称 '%2' 只能包含小写字母、数字和 '_'</translation>
+        <source>%1: class name &apos;%2&apos; must be lower-case letters, digits and &apos;_&apos;</source>
+        <translation>%1：类别名称 &apos;%2&apos; 只能包含小写字母、数字和 &apos;_&apos;</translation>
     </message>
     <message>
-        <source>%1: colour '%2' of class '%3' is not #rrggbb</source>
-        <translation>%1：类别 '%3' 的颜色 '%2' 不是 #rrggbb 格式</translation>
+        <source>%1: colour &apos;%2&apos; of class &apos;%3&apos; is not #rrggbb</source>
+        <translation>%1：类别 &apos;%3&apos; 的颜色 &apos;%2&apos; 不是 #rrggbb 格式</translation>
     </message>
     <message>
-        <source>%1: shortcut key '%2' must be one character</source>
-        <translation>%1：快捷键 '%2' 必须是单个字符</translation>
+        <source>%1: shortcut key &apos;%2&apos; must be one character</source>
+        <translation>%1：快捷键 &apos;%2&apos; 必须是单个字符</translation>
     </message>
     <message>
         <source>%1: class id %2 appears twice</source>
         <translation>%1：类别 id %2 出现了两次</translation>
     </message>
     <message>
-        <source>%1: class name '%2' appears twice</source>
-        <translation>%1：类别名称 '%2' 出现了两次</translation>
+        <source>%1: class name &apos;%2&apos; appears twice</source>
+        <translation>%1：类别名称 &apos;%2&apos; 出现了两次</translation>
     </message>
     <message>
-        <source>%1: shortcut key '%2' is used twice</source>
-        <translation>%1：快捷键 '%2' 被使用了两次</translation>
+        <source>%1: shortcut key &apos;%2&apos; is used twice</source>
+        <translation>%1：快捷键 &apos;%2&apos; 被使用了两次</translation>
     </message>
     <message>
         <source>%1: class id %2 is reserved (user classes use ids from 100)</source>
         <translation>%1：类别 id %2 为保留值（用户类别使用从 100 开始的 id）</translation>
     </message>
     <message>
-        <source>%1: class id %2 must be named '%3', not '%4'</source>
-        <translation>%1：类别 id %2 必须命名为 '%3'，而不是 '%4'</translation>
+        <source>%1: class id %2 must be named &apos;%3&apos;, not &apos;%4&apos;</source>
+        <translation>%1：类别 id %2 必须命名为 &apos;%3&apos;，而不是 &apos;%4&apos;</translation>
     </message>
     <message>
         <source>%1: class 0 (unlabeled) is missing</source>
         <translation>%1：缺少类别 0（未标注）</translation>
     </message>
     <message>
-        <source>%1: unknown class '%2'</source>
-        <translation>%1：未知类别 '%2'</translation>
+        <source>%1: unknown class &apos;%2&apos;</source>
+        <translation>%1：未知类别 &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>class name '%1' must be lower-case letters, digits and '_'</source>
-        <translation>类别名称 '%1' 只能包含小写字母、数字和 '_'</translation>
+        <source>class name &apos;%1&apos; must be lower-case letters, digits and &apos;_&apos;</source>
+        <translation>类别名称 &apos;%1&apos; 只能包含小写字母、数字和 &apos;_&apos;</translation>
     </message>
     <message>
-        <source>colour '%1' is not #rrggbb</source>
-        <translation>颜色 '%1' 不是 #rrggbb 格式</translation>
+        <source>colour &apos;%1&apos; is not #rrggbb</source>
+        <translation>颜色 &apos;%1&apos; 不是 #rrggbb 格式</translation>
     </message>
     <message>
-        <source>class '%1' exists already</source>
-        <translation>类别 '%1' 已存在</translation>
+        <source>class &apos;%1&apos; exists already</source>
+        <translation>类别 &apos;%1&apos; 已存在</translation>
     </message>
     <message>
         <source>class id %1 is reserved or in use (user classes use free ids from 100)</source>
@@ -245,16 +472,16 @@
         <translation>第 %1 行，第 %2 列：值为空</translation>
     </message>
     <message>
-        <source>line %1, column %2: '%3' is not a number</source>
-        <translation>第 %1 行，第 %2 列：'%3' 不是数字</translation>
+        <source>line %1, column %2: &apos;%3&apos; is not a number</source>
+        <translation>第 %1 行，第 %2 列：&apos;%3&apos; 不是数字</translation>
     </message>
     <message>
-        <source>line %1: label '%2' is not an integer from 0 to 4294967295</source>
-        <translation>第 %1 行：标签 '%2' 不是 0 到 4294967295 之间的整数</translation>
+        <source>line %1: label &apos;%2&apos; is not an integer from 0 to 4294967295</source>
+        <translation>第 %1 行：标签 &apos;%2&apos; 不是 0 到 4294967295 之间的整数</translation>
     </message>
     <message>
-        <source>line %1: ring '%2' is not an integer from 0 to 65535</source>
-        <translation>第 %1 行：线束号 '%2' 不是 0 到 65535 之间的整数</translation>
+        <source>line %1: ring &apos;%2&apos; is not an integer from 0 to 65535</source>
+        <translation>第 %1 行：线束号 &apos;%2&apos; 不是 0 到 65535 之间的整数</translation>
     </message>
     <message>
         <source>no points (only comments or blank lines)</source>
@@ -268,24 +495,24 @@
         <translation>%1:%2：应有 %3 个逗号分隔的字段，实际为 %4 个</translation>
     </message>
     <message>
-        <source>%1:%2: '%3' is not a number</source>
-        <translation>%1:%2：'%3' 不是数字</translation>
+        <source>%1:%2: &apos;%3&apos; is not a number</source>
+        <translation>%1:%2：&apos;%3&apos; 不是数字</translation>
     </message>
     <message>
-        <source>%1:%2: '%3' is not a non-negative integer</source>
-        <translation>%1:%2：'%3' 不是非负整数</translation>
+        <source>%1:%2: &apos;%3&apos; is not a non-negative integer</source>
+        <translation>%1:%2：&apos;%3&apos; 不是非负整数</translation>
     </message>
     <message>
         <source>%1: expected a map {model, pose}</source>
         <translation>%1：应为映射 {model, pose}</translation>
     </message>
     <message>
-        <source>%1: 'pose' must be a map {x, y, z, roll, pitch, yaw}</source>
-        <translation>%1：'pose' 必须是映射 {x, y, z, roll, pitch, yaw}</translation>
+        <source>%1: &apos;pose&apos; must be a map {x, y, z, roll, pitch, yaw}</source>
+        <translation>%1：&apos;pose&apos; 必须是映射 {x, y, z, roll, pitch, yaw}</translation>
     </message>
     <message>
-        <source>%1: 'elevations' must be a list of degrees</source>
-        <translation>%1：'elevations' 必须是以度为单位的列表</translation>
+        <source>%1: &apos;elevations&apos; must be a list of degrees</source>
+        <translation>%1：&apos;elevations&apos; 必须是以度为单位的列表</translation>
     </message>
     <message>
         <source>%1: %2 labels for a frame of %3 points</source>
@@ -317,6 +544,18 @@
     <message>
         <source>point metrics: %1 predicted classes, %2 truth labels and %3 region flags do not agree</source>
         <translation>点级指标：%1 个预测类别、%2 个真值标签和 %3 个区域标志的数量不一致</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
+        <translation type="unfinished">%1：第 %2 帧没有标签（labels/%3.label 或 objects/%3.yaml）</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
+        <translation type="unfinished">%1：第 %2 帧没有标签；请指定 --labels DIR（已标注的数据集根目录）</translation>
+    </message>
+    <message>
+        <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -469,16 +708,24 @@
         <source>Points after each stage</source>
         <translation>各阶段后的点数</translation>
     </message>
+    <message>
+        <source>(the classes the plugin predicts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Classes scored</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation type="unfinished">图表</translation>
+    </message>
 </context>
 <context>
     <name>lb::FileDropHandler</name>
     <message>
         <source>%1: no such file or directory</source>
         <translation>%1：文件或目录不存在</translation>
-    </message>
-    <message>
-        <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; dataset folders; session files)</source>
-        <translation>%1：不是 LidarBench 可以打开的文件（点云：pcd、ply、las、csv/xyz/txt、KITTI bin；捕获文件：pcap；数据集文件夹；会话文件）</translation>
     </message>
     <message>
         <source>Cannot open the dropped item</source>
@@ -494,16 +741,16 @@
             <numerusform>已忽略另外 %n 个拖放的项目：一次只能打开一个数据源</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Formats</name>
     <message>
-        <source>unknown format '%1' (expected pcd, ply, las, bin, csv or pcap)</source>
-        <translation>未知格式 '%1'（应为 pcd、ply、las、bin、csv 或 pcap）</translation>
-    </message>
-    <message>
-        <source>%1: LAZ (compressed LAS) is not supported; decompress it first, e.g. 'pdal translate in.laz out.las' or 'las2las -i in.laz -o out.las'</source>
-        <translation>%1：不支持 LAZ（压缩的 LAS）；请先解压，例如 'pdal translate in.laz out.las' 或 'las2las -i in.laz -o out.las'</translation>
+        <source>%1: LAZ (compressed LAS) is not supported; decompress it first, e.g. &apos;pdal translate in.laz out.las&apos; or &apos;las2las -i in.laz -o out.las&apos;</source>
+        <translation>%1：不支持 LAZ（压缩的 LAS）；请先解压，例如 &apos;pdal translate in.laz out.las&apos; 或 &apos;las2las -i in.laz -o out.las&apos;</translation>
     </message>
     <message>
         <source>%1: a capture holds many frames; open it as a SOURCE, not as a single frame</source>
@@ -518,16 +765,16 @@
         <translation>%1：%3 个点有 %2 个标签</translation>
     </message>
     <message>
-        <source>%1: cannot write format '%2' as a single frame</source>
-        <translation>%1：无法将格式 '%2' 写为单帧</translation>
+        <source>%1: cannot write format &apos;%2&apos; as a single frame</source>
+        <translation>%1：无法将格式 &apos;%2&apos; 写为单帧</translation>
     </message>
     <message>
-        <source>field '%1' appears twice</source>
-        <translation>字段 '%1' 出现了两次</translation>
+        <source>field &apos;%1&apos; appears twice</source>
+        <translation>字段 &apos;%1&apos; 出现了两次</translation>
     </message>
     <message>
-        <source>field '%1' has COUNT %2; coordinates need COUNT 1</source>
-        <translation>字段 '%1' 的 COUNT 为 %2；坐标需要 COUNT 1</translation>
+        <source>field &apos;%1&apos; has COUNT %2; coordinates need COUNT 1</source>
+        <translation>字段 &apos;%1&apos; 的 COUNT 为 %2；坐标需要 COUNT 1</translation>
     </message>
     <message>
         <source>the points have no x, y and z fields</source>
@@ -545,12 +792,16 @@
         <source>%1 of %2 points have NaN or infinite coordinates</source>
         <translation>%2 个点中有 %1 个点的坐标为 NaN 或无穷大</translation>
     </message>
+    <message>
+        <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Frame</name>
     <message>
-        <source>%1: frame array '%2' does not match the point count %3</source>
-        <translation>%1：帧数组 '%2' 与点数 %3 不匹配</translation>
+        <source>%1: frame array &apos;%2&apos; does not match the point count %3</source>
+        <translation>%1：帧数组 &apos;%2&apos; 与点数 %3 不匹配</translation>
     </message>
 </context>
 <context>
@@ -558,10 +809,6 @@
     <message>
         <source>the frame has no ring numbers: the dot-product method needs a ring-organised scan (Velodyne or simulated)</source>
         <translation>该帧没有线束号：点积法需要按线束组织的扫描（Velodyne 或仿真）</translation>
-    </message>
-    <message>
-        <source>a point has no valid ring number: the dot-product method needs a ring-organised scan</source>
-        <translation>某个点没有有效的线束号：点积法需要按线束组织的扫描</translation>
     </message>
     <message>
         <source>empty frame</source>
@@ -579,6 +826,14 @@
         <source>no ground plane: the ground candidates are collinear</source>
         <translation>无地平面：地面候选点共线</translation>
     </message>
+    <message>
+        <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no point of the frame has a ring number</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::GroundGpf</name>
@@ -591,8 +846,173 @@
         <translation>帧中有 NaN 或无穷大坐标</translation>
     </message>
     <message>
-        <source>no ground plane: every segment's seeds are fewer than 3 or collinear</source>
+        <source>no ground plane: every segment&apos;s seeds are fewer than 3 or collinear</source>
         <translation>无地平面：每个分段的种子点都少于 3 个或共线</translation>
+    </message>
+</context>
+<context>
+    <name>lb::GroundPlaneRansac</name>
+    <message>
+        <source>frame has NaN or infinite coordinates</source>
+        <translation type="unfinished">帧中有 NaN 或无穷大坐标</translation>
+    </message>
+    <message>
+        <source>fewer than 3 points with a return: no plane can be fitted</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no ground plane: every sample was collinear or outside the axis constraint</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::GroundZones</name>
+    <message>
+        <source>empty frame</source>
+        <translation type="unfinished">空帧</translation>
+    </message>
+    <message>
+        <source>frame has NaN or infinite coordinates</source>
+        <translation type="unfinished">帧中有 NaN 或无穷大坐标</translation>
+    </message>
+    <message>
+        <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no point lies between min_range and max_range of the sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::Hdf5</name>
+    <message>
+        <source>missing dataset &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a dataset (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; must be %2, not %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; must be one-dimensional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read dataset &apos;%1&apos; (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;objects&apos; is not a dataset</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; must be one-dimensional</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dataset &apos;objects&apos; is too long</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read dataset &apos;objects&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: group %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>format_version %1 is not supported (1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing group /frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>/frames is not a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot list /frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not a group</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>attribute &apos;origin&apos; must be [x, y, z]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not an HDF5 file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open as HDF5 (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: frame %2 does not exist (%3 frames)</source>
+        <translation type="unfinished">%1：第 %2 帧不存在（共 %3 帧）</translation>
+    </message>
+    <message>
+        <source>%1: the deflate level must be 0–9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this HDF5 library has no deflate filter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the file (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create group /frames (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: group %2: %3 labels for %4 points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot create the group (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write dataset &apos;objects&apos; (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the file (%1)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -614,7 +1034,7 @@
         <translation>未找到地平面（最佳平面穿过传感器）</translation>
     </message>
     <message>
-        <source>no ground plane found (the best plane is tilted more than ground_max_tilt from the sensor's z axis)</source>
+        <source>no ground plane found (the best plane is tilted more than ground_max_tilt from the sensor&apos;s z axis)</source>
         <translation>未找到地平面（最佳平面相对传感器 z 轴的倾斜超过 ground_max_tilt）</translation>
     </message>
     <message>
@@ -655,6 +1075,10 @@
     <message>
         <source>%1: %2 of %3 points have NaN or infinite coordinates</source>
         <translation>%1：%3 个点中有 %2 个点的坐标为 NaN 或无穷大</translation>
+    </message>
+    <message>
+        <source>%1: read error after %2 of %3 points</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -923,6 +1347,14 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>Session report written to %1</source>
         <translation>会话报告已写入 %1</translation>
     </message>
+    <message>
+        <source>Playback paused while labeling</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 % of the frame)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::LabelEdit</name>
@@ -1009,6 +1441,38 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>Recover labels</source>
         <translation>恢复标签</translation>
     </message>
+    <message numerus="yes">
+        <source>Erase %Ln point(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Label %Ln point(s) as %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Change %Ln point label(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Create %1 object %2 (%Ln point(s))</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Delete %1 object %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Edit %1 object %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::LabelTools</name>
@@ -1032,12 +1496,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：标签文件有 %2 个点，但其帧有 %3 个点</translation>
     </message>
     <message>
-        <source>%1: expected a map with an 'objects:' list</source>
-        <translation>%1：应为包含 'objects:' 列表的映射</translation>
+        <source>%1: expected a map with an &apos;objects:&apos; list</source>
+        <translation>%1：应为包含 &apos;objects:&apos; 列表的映射</translation>
     </message>
     <message>
-        <source>%1: 'objects' must be a list</source>
-        <translation>%1：'objects' 必须是列表</translation>
+        <source>%1: &apos;objects&apos; must be a list</source>
+        <translation>%1：&apos;objects&apos; 必须是列表</translation>
     </message>
     <message>
         <source>%1: each object must be a map</source>
@@ -1059,24 +1523,24 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>EVLR %1/%2 被文件末尾截断</translation>
     </message>
     <message>
-        <source>VLR %1 of %2 runs into the point data (the header's VLR count or point offset is wrong)</source>
+        <source>VLR %1 of %2 runs into the point data (the header&apos;s VLR count or point offset is wrong)</source>
         <translation>VLR %1/%2 延伸到了点数据中（头部的 VLR 数量或点偏移有误）</translation>
     </message>
     <message>
-        <source>EVLR %1 ('%2' %3) claims %4 bytes, more than the file holds</source>
-        <translation>EVLR %1（'%2' %3）声明 %4 字节，超过了文件的大小</translation>
+        <source>EVLR %1 (&apos;%2&apos; %3) claims %4 bytes, more than the file holds</source>
+        <translation>EVLR %1（&apos;%2&apos; %3）声明 %4 字节，超过了文件的大小</translation>
     </message>
     <message>
-        <source>VLR %1 ('%2' %3) claims %4 bytes and runs into the point data</source>
-        <translation>VLR %1（'%2' %3）声明 %4 字节，延伸到了点数据中</translation>
+        <source>VLR %1 (&apos;%2&apos; %3) claims %4 bytes and runs into the point data</source>
+        <translation>VLR %1（&apos;%2&apos; %3）声明 %4 字节，延伸到了点数据中</translation>
     </message>
     <message>
         <source>empty file</source>
         <translation>空文件</translation>
     </message>
     <message>
-        <source>not a LAS file (no 'LASF' signature)</source>
-        <translation>不是 LAS 文件（没有 'LASF' 签名）</translation>
+        <source>not a LAS file (no &apos;LASF&apos; signature)</source>
+        <translation>不是 LAS 文件（没有 &apos;LASF&apos; 签名）</translation>
     </message>
     <message>
         <source>truncated: %1 bytes, but a LAS header alone needs %2</source>
@@ -1426,34 +1890,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>回放(&amp;P)</translation>
     </message>
     <message>
-        <source>&amp;Play / Pause</source>
-        <translation>播放/暂停(&amp;P)</translation>
-    </message>
-    <message>
-        <source>&amp;Next Frame</source>
-        <translation>下一帧(&amp;N)</translation>
-    </message>
-    <message>
-        <source>Ctrl+Right</source>
-        <translation>Ctrl+Right</translation>
-    </message>
-    <message>
-        <source>P&amp;revious Frame</source>
-        <translation>上一帧(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Ctrl+Left</source>
-        <translation>Ctrl+Left</translation>
-    </message>
-    <message>
-        <source>&amp;First Frame</source>
-        <translation>第一帧(&amp;F)</translation>
-    </message>
-    <message>
-        <source>Ctrl+Home</source>
-        <translation>Ctrl+Home</translation>
-    </message>
-    <message>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
@@ -1464,10 +1900,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>About &amp;Qt</source>
         <translation>关于 Qt(&amp;Q)</translation>
-    </message>
-    <message>
-        <source>%1 – LidarBench</source>
-        <translation>%1 – LidarBench</translation>
     </message>
     <message>
         <source>Opened %1</source>
@@ -1534,6 +1966,33 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>
             <numerusform>%n 个点</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>&amp;Messages…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1[*] – LidarBench</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::MessagePanel</name>
+    <message>
+        <source>All Messages…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Dismiss</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No messages in this session.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1641,10 +2100,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>最大迭代次数</translation>
     </message>
     <message>
-        <source>RANSAC iterations.</source>
-        <translation>RANSAC 迭代次数。</translation>
-    </message>
-    <message>
         <source>Plane normal axis</source>
         <translation>平面法向轴</translation>
     </message>
@@ -1697,7 +2152,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>向外步长阈值</translation>
     </message>
     <message>
-        <source>Each step between consecutive points of a column must move outward (horizontal distance from the sensor) by more than this; walls and poles fail it. Default measured on sim:crane_yard: same candidate precision from -0.05 to 0.02 m, recall falls above it (a nose-down sensor's near-field rings advance only about 5 cm).</source>
+        <source>Each step between consecutive points of a column must move outward (horizontal distance from the sensor) by more than this; walls and poles fail it. Default measured on sim:crane_yard: same candidate precision from -0.05 to 0.02 m, recall falls above it (a nose-down sensor&apos;s near-field rings advance only about 5 cm).</source>
         <translation>同一列中相邻点之间的每一步都必须向外（到传感器的水平距离）移动超过此值；墙和杆不满足此条件。默认值在 sim:crane_yard 上测得：从 -0.05 到 0.02 m 候选点精确率相同，高于此值召回率下降（机头朝下的传感器近场线束仅前进约 5 cm）。</translation>
     </message>
     <message>
@@ -1705,7 +2160,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>列宽</translation>
     </message>
     <message>
-        <source>Azimuth width of a firing column; 0 takes the scan's own azimuth step (median spacing of the fullest ring).</source>
+        <source>Azimuth width of a firing column; 0 takes the scan&apos;s own azimuth step (median spacing of the fullest ring).</source>
         <translation>发射列的方位角宽度；0 表示采用扫描自身的方位角步长（点数最多的线束的中位间距）。</translation>
     </message>
     <message>
@@ -1729,7 +2184,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>RANSAC 内点比例</translation>
     </message>
     <message>
-        <source>RANSAC stops early once this fraction of the candidates lies on one plane. Default 0.9, just below the candidates' ground share on sim:crane_yard.</source>
+        <source>RANSAC stops early once this fraction of the candidates lies on one plane. Default 0.9, just below the candidates&apos; ground share on sim:crane_yard.</source>
         <translation>当候选点中此比例的点位于同一平面上时，RANSAC 提前停止。默认 0.9，略低于 sim:crane_yard 上候选点中的地面占比。</translation>
     </message>
     <message>
@@ -1817,7 +2272,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>地平面的 RANSAC 内点距离（论文：d_gmin）。</translation>
     </message>
     <message>
-        <source>Maximum RANSAC iterations (800 as in the authors' published node); the fast variant stops early once 99.9 % confidence is reached.</source>
+        <source>Maximum RANSAC iterations (800 as in the authors&apos; published node); the fast variant stops early once 99.9 % confidence is reached.</source>
         <translation>最大 RANSAC 迭代次数（与作者发布的节点相同，为 800）；fast 变体在达到 99.9 % 置信度后提前停止。</translation>
     </message>
     <message>
@@ -1825,7 +2280,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>最大地面倾角</translation>
     </message>
     <message>
-        <source>A plane whose normal is farther than this from the sensor's z axis is not ground (the mount tilts about 26 degrees): the frame then has no ground.</source>
+        <source>A plane whose normal is farther than this from the sensor&apos;s z axis is not ground (the mount tilts about 26 degrees): the frame then has no ground.</source>
         <translation>法向与传感器 z 轴夹角大于此值的平面不是地面（安装倾角约 26 度）：此时该帧没有地面。</translation>
     </message>
     <message>
@@ -1957,7 +2412,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>包围盒 x 最小值</translation>
     </message>
     <message>
-        <source>PassThrough keeps points with x above this (sensor frame). Default 0 m: only what is ahead (the URG-04LX's 240-degree fan also sees the wall behind).</source>
+        <source>PassThrough keeps points with x above this (sensor frame). Default 0 m: only what is ahead (the URG-04LX&apos;s 240-degree fan also sees the wall behind).</source>
         <translation>PassThrough 保留 x 大于此值的点（传感器坐标系）。默认 0 m：只保留前方的点（URG-04LX 的 240 度扇区也会看到后方的墙）。</translation>
     </message>
     <message>
@@ -1969,7 +2424,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>包围盒 x 最大值</translation>
     </message>
     <message>
-        <source>PassThrough keeps points with x below this (sensor frame). Default 4 m, the URG-04LX's range.</source>
+        <source>PassThrough keeps points with x below this (sensor frame). Default 4 m, the URG-04LX&apos;s range.</source>
         <translation>PassThrough 保留 x 小于此值的点（传感器坐标系）。默认 4 m，即 URG-04LX 的量程。</translation>
     </message>
     <message>
@@ -2029,7 +2484,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>地板法向轴</translation>
     </message>
     <message>
-        <source>The floor's normal must lie within eps_angle of this sensor axis (SACMODEL_PERPENDICULAR_PLANE: a plane parallel to the ground).</source>
+        <source>The floor&apos;s normal must lie within eps_angle of this sensor axis (SACMODEL_PERPENDICULAR_PLANE: a plane parallel to the ground).</source>
         <translation>地板法向必须与该传感器轴的夹角在 eps_angle 以内（SACMODEL_PERPENDICULAR_PLANE：与地面平行的平面）。</translation>
     </message>
     <message>
@@ -2045,7 +2500,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>地板距离阈值</translation>
     </message>
     <message>
-        <source>Maximum distance of a floor point from the RANSAC plane. Default 0.02 m, twice the URG-04LX's 1 cm range noise.</source>
+        <source>Maximum distance of a floor point from the RANSAC plane. Default 0.02 m, twice the URG-04LX&apos;s 1 cm range noise.</source>
         <translation>地板点到 RANSAC 平面的最大距离。默认 0.02 m，为 URG-04LX 1 cm 测距噪声的两倍。</translation>
     </message>
     <message>
@@ -2061,7 +2516,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>最近点数</translation>
     </message>
     <message>
-        <source>The median of this many off-floor points nearest to the sensor is the object's position.</source>
+        <source>The median of this many off-floor points nearest to the sensor is the object&apos;s position.</source>
         <translation>距传感器最近的这么多个非地板点的中位数即为物体的位置。</translation>
     </message>
     <message>
@@ -2073,7 +2528,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>高度基准</translation>
     </message>
     <message>
-        <source>terrain: height above the lowest point of the point's terrain cell; absolute: the frame's z (origin included).</source>
+        <source>terrain: height above the lowest point of the point&apos;s terrain cell; absolute: the frame&apos;s z (origin included).</source>
         <translation>terrain：相对于该点所在地形单元最低点的高度；absolute：帧的 z 坐标（包含原点）。</translation>
     </message>
     <message>
@@ -2109,7 +2564,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>高度分层数</translation>
     </message>
     <message>
-        <source>k-means of the band's heights into this many layers, one Hough transform each.</source>
+        <source>k-means of the band&apos;s heights into this many layers, one Hough transform each.</source>
         <translation>对高度带内的高度进行 k-means 聚类，分为这么多层，每层执行一次 Hough 变换。</translation>
     </message>
     <message>
@@ -2157,7 +2612,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>下采样体素</translation>
     </message>
     <message>
-        <source>Uniform subsampling: one point (the one nearest the centre) per cubic voxel of this size; every point takes its voxel's decision. Default 0.5 m, measured on sim:powerline with k: F1 0.981 (0.25 m with k 20: 0.975 at 8x the time).</source>
+        <source>Uniform subsampling: one point (the one nearest the centre) per cubic voxel of this size; every point takes its voxel&apos;s decision. Default 0.5 m, measured on sim:powerline with k: F1 0.981 (0.25 m with k 20: 0.975 at 8x the time).</source>
         <translation>均匀下采样：每个该尺寸的立方体素保留一个点（最靠近中心的点）；每个点都采用其所在体素的判定结果。默认 0.5 m，与 k 一起在 sim:powerline 上测得：F1 0.981（0.25 m 且 k 为 20 时：0.975，耗时为 8 倍）。</translation>
     </message>
     <message>
@@ -2181,7 +2636,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>线性度阈值</translation>
     </message>
     <message>
-        <source>A point is power line when (λ1 − λ2) / λ1 of its neighbourhood exceeds this (the paper's 0.79).</source>
+        <source>A point is power line when (λ1 − λ2) / λ1 of its neighbourhood exceeds this (the paper&apos;s 0.79).</source>
         <translation>当点邻域的 (λ1 − λ2) / λ1 超过此值时，该点为电力线（论文中为 0.79）。</translation>
     </message>
     <message>
@@ -2192,83 +2647,374 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>RANSAC iterations. Default 1000: the plane is found well before on sim:powerline.</source>
         <translation>RANSAC 迭代次数。默认 1000：在 sim:powerline 上远未达到此次数即可找到平面。</translation>
     </message>
+    <message>
+        <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confidence</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation type="unfinished">传感器</translation>
+    </message>
+    <message>
+        <source>Level on the ground plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum tilt</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zones</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Outer radius of the last zone; farther points are left unlabeled.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 1 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 2 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone 3 start</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inner radius of zone 3 (it runs to max_range).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 0.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Rings in zone 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Radial divisions of zone 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sectors in zone 3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Angular divisions of zone 3.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowest points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane fit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seed height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground distance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plane refits</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Minimum points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Maximum slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Checks</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elevation margin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step tolerance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grade allowance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Object share above an arc</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reflection depth</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Noise</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::ParameterRow</name>
+    <message>
+        <source>Actions for this parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reset to Default</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range %1 to %2%3, step %4; default %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The slider moves on a log scale.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arrow keys and the wheel on the slider move one step.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Parameters</name>
     <message>
-        <source>parameter '%1' is not set</source>
-        <translation>参数 '%1' 未设置</translation>
+        <source>parameter &apos;%1&apos; is not set</source>
+        <translation>参数 &apos;%1&apos; 未设置</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a number</source>
-        <translation>参数 '%1' 不是数字</translation>
+        <source>parameter &apos;%1&apos; is not a number</source>
+        <translation>参数 &apos;%1&apos; 不是数字</translation>
     </message>
     <message>
-        <source>parameter '%1' is not an integer</source>
-        <translation>参数 '%1' 不是整数</translation>
+        <source>parameter &apos;%1&apos; is not an integer</source>
+        <translation>参数 &apos;%1&apos; 不是整数</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a boolean</source>
-        <translation>参数 '%1' 不是布尔值</translation>
+        <source>parameter &apos;%1&apos; is not a boolean</source>
+        <translation>参数 &apos;%1&apos; 不是布尔值</translation>
     </message>
     <message>
-        <source>parameter '%1' is not a choice</source>
-        <translation>参数 '%1' 不是选项值</translation>
+        <source>parameter &apos;%1&apos; is not a choice</source>
+        <translation>参数 &apos;%1&apos; 不是选项值</translation>
     </message>
     <message>
-        <source>unknown parameter '%1' (known: %2)</source>
-        <translation>未知参数 '%1'（已知参数：%2）</translation>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation>未知参数 &apos;%1&apos;（已知参数：%2）</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not a number</source>
-        <translation>参数 '%1'：'%2' 不是数字</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not a number</source>
+        <translation>参数 &apos;%1&apos;：&apos;%2&apos; 不是数字</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not an integer</source>
-        <translation>参数 '%1'：'%2' 不是整数</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not an integer</source>
+        <translation>参数 &apos;%1&apos;：&apos;%2&apos; 不是整数</translation>
     </message>
     <message>
-        <source>parameter '%1': '%2' is not true or false</source>
-        <translation>参数 '%1'：'%2' 不是 true 或 false</translation>
+        <source>parameter &apos;%1&apos;: &apos;%2&apos; is not true or false</source>
+        <translation>参数 &apos;%1&apos;：&apos;%2&apos; 不是 true 或 false</translation>
     </message>
     <message>
-        <source>parameter '%1' must be a number</source>
-        <translation>参数 '%1' 必须是数字</translation>
+        <source>parameter &apos;%1&apos; must be a number</source>
+        <translation>参数 &apos;%1&apos; 必须是数字</translation>
     </message>
     <message>
-        <source>parameter '%1' = %2 is out of range %3</source>
-        <translation>参数 '%1' = %2 超出范围 %3</translation>
+        <source>parameter &apos;%1&apos; = %2 is out of range %3</source>
+        <translation>参数 &apos;%1&apos; = %2 超出范围 %3</translation>
     </message>
     <message>
-        <source>parameter '%1' must be an integer</source>
-        <translation>参数 '%1' 必须是整数</translation>
+        <source>parameter &apos;%1&apos; must be an integer</source>
+        <translation>参数 &apos;%1&apos; 必须是整数</translation>
     </message>
     <message>
-        <source>parameter '%1' must be true or false</source>
-        <translation>参数 '%1' 必须是 true 或 false</translation>
+        <source>parameter &apos;%1&apos; must be true or false</source>
+        <translation>参数 &apos;%1&apos; 必须是 true 或 false</translation>
     </message>
     <message>
-        <source>parameter '%1' = '%2' is not one of: %3</source>
-        <translation>参数 '%1' = '%2' 不是以下值之一：%3</translation>
+        <source>parameter &apos;%1&apos; = &apos;%2&apos; is not one of: %3</source>
+        <translation>参数 &apos;%1&apos; = &apos;%2&apos; 不是以下值之一：%3</translation>
     </message>
     <message>
-        <source>--set expects key=value, got '%1'</source>
-        <translation>--set 需要 key=value，实际为 '%1'</translation>
+        <source>--set expects key=value, got &apos;%1&apos;</source>
+        <translation>--set 需要 key=value，实际为 &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
     <name>lb::Pcd</name>
     <message>
-        <source>header line %1: %2 '%3' is not a valid count</source>
-        <translation>头部第 %1 行：%2 '%3' 不是有效的数量</translation>
+        <source>header line %1: %2 &apos;%3&apos; is not a valid count</source>
+        <translation>头部第 %1 行：%2 &apos;%3&apos; 不是有效的数量</translation>
     </message>
     <message>
         <source>empty file</source>
         <translation>空文件</translation>
     </message>
     <message>
-        <source>not a PCD file (expected a VERSION or FIELDS header line, found '%1')</source>
-        <translation>不是 PCD 文件（应为 VERSION 或 FIELDS 头部行，实际为 '%1'）</translation>
+        <source>not a PCD file (expected a VERSION or FIELDS header line, found &apos;%1&apos;)</source>
+        <translation>不是 PCD 文件（应为 VERSION 或 FIELDS 头部行，实际为 &apos;%1&apos;）</translation>
     </message>
     <message>
         <source>header line %1: WIDTH needs one value</source>
@@ -2291,12 +3037,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>头部第 %1 行：DATA 需要 ascii、binary 或 binary_compressed</translation>
     </message>
     <message>
-        <source>header line %1: unknown DATA '%2' (expected ascii, binary or binary_compressed)</source>
-        <translation>头部第 %1 行：未知 DATA '%2'（应为 ascii、binary 或 binary_compressed）</translation>
+        <source>header line %1: unknown DATA &apos;%2&apos; (expected ascii, binary or binary_compressed)</source>
+        <translation>头部第 %1 行：未知 DATA &apos;%2&apos;（应为 ascii、binary 或 binary_compressed）</translation>
     </message>
     <message>
-        <source>header line %1: unknown header entry '%2'</source>
-        <translation>头部第 %1 行：未知头部条目 '%2'</translation>
+        <source>header line %1: unknown header entry &apos;%2&apos;</source>
+        <translation>头部第 %1 行：未知头部条目 &apos;%2&apos;</translation>
     </message>
     <message>
         <source>no DATA line: the header is truncated or this is not a PCD file</source>
@@ -2319,16 +3065,16 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>COUNT 有 %1 项，而 FIELDS 有 %2 个</translation>
     </message>
     <message>
-        <source>field '%1' has unknown TYPE '%2' (expected I, U or F)</source>
-        <translation>字段 '%1' 的 TYPE '%2' 未知（应为 I、U 或 F）</translation>
+        <source>field &apos;%1&apos; has unknown TYPE &apos;%2&apos; (expected I, U or F)</source>
+        <translation>字段 &apos;%1&apos; 的 TYPE &apos;%2&apos; 未知（应为 I、U 或 F）</translation>
     </message>
     <message>
-        <source>field '%1' has TYPE %2 with SIZE %3, which is not supported (I and U take 1, 2, 4 or 8 bytes, F takes 4 or 8)</source>
-        <translation>字段 '%1' 的 TYPE 为 %2 且 SIZE 为 %3，不受支持（I 和 U 占 1、2、4 或 8 字节，F 占 4 或 8 字节）</translation>
+        <source>field &apos;%1&apos; has TYPE %2 with SIZE %3, which is not supported (I and U take 1, 2, 4 or 8 bytes, F takes 4 or 8)</source>
+        <translation>字段 &apos;%1&apos; 的 TYPE 为 %2 且 SIZE 为 %3，不受支持（I 和 U 占 1、2、4 或 8 字节，F 占 4 或 8 字节）</translation>
     </message>
     <message>
-        <source>field '%1' has an invalid COUNT '%2'</source>
-        <translation>字段 '%1' 的 COUNT '%2' 无效</translation>
+        <source>field &apos;%1&apos; has an invalid COUNT &apos;%2&apos;</source>
+        <translation>字段 &apos;%1&apos; 的 COUNT &apos;%2&apos; 无效</translation>
     </message>
     <message>
         <source>the header has neither WIDTH nor POINTS</source>
@@ -2379,8 +3125,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>点 %1：%2 个值，应为 %3 个</translation>
     </message>
     <message>
-        <source>point %1: '%2' is not a number</source>
-        <translation>点 %1：'%2' 不是数字</translation>
+        <source>point %1: &apos;%2&apos; is not a number</source>
+        <translation>点 %1：&apos;%2&apos; 不是数字</translation>
     </message>
     <message>
         <source>truncated: the file ends after %1 of %2 points</source>
@@ -2392,6 +3138,45 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
 </context>
 <context>
+    <name>lb::PlaybackController</name>
+    <message>
+        <source>&amp;Play / Pause</source>
+        <translation type="unfinished">播放/暂停(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation type="unfinished">下一帧(&amp;N)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Right</source>
+        <translation type="unfinished">Ctrl+Right</translation>
+    </message>
+    <message>
+        <source>P&amp;revious Frame</source>
+        <translation type="unfinished">上一帧(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Left</source>
+        <translation type="unfinished">Ctrl+Left</translation>
+    </message>
+    <message>
+        <source>&amp;First Frame</source>
+        <translation type="unfinished">第一帧(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Ctrl+Home</source>
+        <translation type="unfinished">Ctrl+Home</translation>
+    </message>
+    <message>
+        <source>&amp;Last Frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ctrl+End</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>lb::PlotsPanel</name>
     <message>
         <source>Stage times</source>
@@ -2400,12 +3185,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>TP / FN / FP per frame</source>
         <translation>每帧 TP / FN / FP</translation>
-    </message>
-    <message numerus="yes">
-        <source>Stage times over %n frame(s)</source>
-        <translation>
-            <numerusform>%n 帧的阶段耗时</numerusform>
-        </translation>
     </message>
     <message>
         <source>ms</source>
@@ -2455,12 +3234,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>region of %1+ channels (not applied)</source>
         <translation>%1+ 通道区域（未应用）</translation>
     </message>
-    <message numerus="yes">
-        <source>Objects over %n frame(s)</source>
-        <translation>
-            <numerusform>%n 帧内的目标</numerusform>
-        </translation>
-    </message>
     <message>
         <source>x in the sensor frame (m)</source>
         <translation>传感器坐标系中的 x (m)</translation>
@@ -2481,6 +3254,10 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>sensor</source>
         <translation>传感器</translation>
     </message>
+    <message>
+        <source> — boxes left to right: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Plugin</name>
@@ -2497,10 +3274,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>地平面 (RANSAC)</translation>
     </message>
     <message>
-        <source>The ground step of the idler and nearest-obstacle papers: PCL SACSegmentation with SACMODEL_PLANE (or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground.</source>
-        <translation>托辊支架论文和最近障碍物论文中的地面步骤：PCL SACSegmentation，使用 SACMODEL_PLANE（给定轴时使用 SACMODEL_PERPENDICULAR_PLANE）；平面的内点为地面。</translation>
-    </message>
-    <message>
         <source>Ground by height threshold</source>
         <translation>基于高度阈值的地面</translation>
     </message>
@@ -2513,15 +3286,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>基于发射列点积的地面</translation>
     </message>
     <message>
-        <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers (Velodyne VLP-16, HDL-32E, VLP-32C, or the simulator). Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation>装载起重机地面滤除论文中的算法 1（稀疏 LIDAR 数据上的实时地面滤除）。每个发射列（某一方位角上每条线束一个点）投影到其竖直平面上（向外的水平距离、高度），并从最低线束开始向外遍历：计算相邻点的单位向量，其点积保存在容量为三的记忆中；只要点积之和超过 threshold_val 且每一步向外移动超过 x_thresh，这些点即为地面，否则遍历中断。完整旋转一圈后，对候选点拟合 RANSAC 平面（num_iter、thresh_dist，在 inlier_ratio 处提前退出）；与该平面距离在 thresh_dist 以内的所有点均为地面（ransac_scope 为 all），或仅为其上的候选点（candidates）。需要线束号（Velodyne VLP-16、HDL-32E、VLP-32C 或仿真器）。论文未给出的默认值在 sim:crane_yard 上测得（见 README 中的 Plugins 部分）。</translation>
-    </message>
-    <message>
         <source>Ground plane fitting (Zermas et al.)</source>
         <translation>地平面拟合（Zermas 等）</translation>
     </message>
     <message>
-        <source>Ground plane fitting of Zermas, Izzat and Papanikolopoulos (ICRA 2017), the comparator [7] of the loader-crane paper. The cloud is cut into n_segs segments along x (equal point counts); in each, the lowest point representative (LPR) is the mean height of the n_lpr lowest points, the initial seeds are the points below LPR + th_seeds, and n_iter times a plane is fitted to the current ground (least squares: normal = smallest eigenvector of the covariance) and the ground becomes every point of the segment whose distance from the plane is below th_dist. Defaults are the paper's (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</source>
+        <source>Ground plane fitting of Zermas, Izzat and Papanikolopoulos (ICRA 2017), the comparator [7] of the loader-crane paper. The cloud is cut into n_segs segments along x (equal point counts); in each, the lowest point representative (LPR) is the mean height of the n_lpr lowest points, the initial seeds are the points below LPR + th_seeds, and n_iter times a plane is fitted to the current ground (least squares: normal = smallest eigenvector of the covariance) and the ground becomes every point of the segment whose distance from the plane is below th_dist. Defaults are the paper&apos;s (N_segs 3, N_iter 3, N_LPR 20, Th_seeds 0.4 m, Th_dist 0.2 m).</source>
         <translation>Zermas、Izzat 和 Papanikolopoulos 的地平面拟合（ICRA 2017），即装载起重机论文中的对比方法 [7]。点云沿 x 方向切分为 n_segs 个分段（各段点数相等）；在每个分段中，最低点代表（LPR）为 n_lpr 个最低点的平均高度，初始种子点为低于 LPR + th_seeds 的点，然后进行 n_iter 次平面拟合，每次对当前地面拟合平面（最小二乘：法向 = 协方差矩阵最小特征值对应的特征向量），并将该分段中到平面距离小于 th_dist 的所有点作为新的地面。默认值取自论文（N_segs 3、N_iter 3、N_LPR 20、Th_seeds 0.4 m、Th_dist 0.2 m）。</translation>
     </message>
     <message>
@@ -2529,15 +3298,15 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>托辊支架（密度直方图）</translation>
     </message>
     <message>
-        <source>Jakubiak and Delicat, 'Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot' (Appl. Sci. 2024): crop and RANSAC ground alignment, density histograms H_XY (local maxima along X) and H_YZ (elongated cells) with their set difference, Euclidean clustering and a dimension classifier; one idler_support object per accepted cluster. Two implementations behind 'variant': 'faithful' uses PCL as the paper did, 'fast' our own grids and an early-exit RANSAC (same objects within 5 cm, see README).</source>
-        <translation>Jakubiak 和 Delicat，《Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot》（Appl. Sci. 2024）：裁剪与 RANSAC 地面对齐，密度直方图 H_XY（沿 X 方向的局部极大值）和 H_YZ（细长单元）及其集合差，欧氏聚类和尺寸分类器；每个被接受的聚类生成一个 idler_support 目标。'variant' 下有两种实现：'faithful' 与论文一样使用 PCL，'fast' 使用我们自己的栅格和可提前退出的 RANSAC（5 cm 以内得到相同的目标，见 README）。</translation>
+        <source>Jakubiak and Delicat, &apos;Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot&apos; (Appl. Sci. 2024): crop and RANSAC ground alignment, density histograms H_XY (local maxima along X) and H_YZ (elongated cells) with their set difference, Euclidean clustering and a dimension classifier; one idler_support object per accepted cluster. Two implementations behind &apos;variant&apos;: &apos;faithful&apos; uses PCL as the paper did, &apos;fast&apos; our own grids and an early-exit RANSAC (same objects within 5 cm, see README).</source>
+        <translation>Jakubiak 和 Delicat，《Fast detection of idler supports using density histograms in belt conveyor inspection with a mobile robot》（Appl. Sci. 2024）：裁剪与 RANSAC 地面对齐，密度直方图 H_XY（沿 X 方向的局部极大值）和 H_YZ（细长单元）及其集合差，欧氏聚类和尺寸分类器；每个被接受的聚类生成一个 idler_support 目标。&apos;variant&apos; 下有两种实现：&apos;faithful&apos; 与论文一样使用 PCL，&apos;fast&apos; 使用我们自己的栅格和可提前退出的 RANSAC（5 cm 以内得到相同的目标，见 README）。</translation>
     </message>
     <message>
         <source>Nearest object (median of the nearest points)</source>
         <translation>最近物体（最近点的中位数）</translation>
     </message>
     <message>
-        <source>The nearest-object localisation paper's pipeline, with PCL as the paper used it: a PassThrough box, StatisticalOutlierRemoval (mean_k, std_mul), a RANSAC floor parallel to the ground (SACMODEL_PERPENDICULAR_PLANE about axis within eps_angle), a kd-tree of the off-floor points and the median of the k_nearest (25) points nearest to the sensor: one obstacle object (box = bounds of those points) and the scalar distance (from the sensor to the median, metres; distance_xy horizontally). Values the paper does not give were measured on sim:room (see README, Plugins).</source>
+        <source>The nearest-object localisation paper&apos;s pipeline, with PCL as the paper used it: a PassThrough box, StatisticalOutlierRemoval (mean_k, std_mul), a RANSAC floor parallel to the ground (SACMODEL_PERPENDICULAR_PLANE about axis within eps_angle), a kd-tree of the off-floor points and the median of the k_nearest (25) points nearest to the sensor: one obstacle object (box = bounds of those points) and the scalar distance (from the sensor to the median, metres; distance_xy horizontally). Values the paper does not give were measured on sim:room (see README, Plugins).</source>
         <translation>最近物体定位论文的处理流程，与论文一样使用 PCL：PassThrough 包围盒、StatisticalOutlierRemoval（mean_k、std_mul）、与地面平行的 RANSAC 地板（SACMODEL_PERPENDICULAR_PLANE，绕 axis 在 eps_angle 以内）、非地板点的 kd 树，以及距传感器最近的 k_nearest（25）个点的中位数：生成一个障碍物目标（包围盒 = 这些点的边界）和标量距离（从传感器到中位数，单位米；distance_xy 为水平距离）。论文未给出的值在 sim:room 上测得（见 README 中的 Plugins 部分）。</translation>
     </message>
     <message>
@@ -2564,6 +3333,22 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>Terrain slope of the airborne power-line paper: a RANSAC plane ax+by+cz+d=0 (PCL SACMODEL_PLANE) is fitted to the scan; the slope angle θ = arccos(|c| / ‖(a,b,c)‖) is reported as the scalar slope_deg and the plane as an overlay. Plane inliers are ground, every other point is other. The distance threshold and iteration count, which the paper does not give, were measured on sim:powerline (see README, Plugins).</source>
         <translation>机载电力线论文中的地形坡度：对扫描拟合 RANSAC 平面 ax+by+cz+d=0（PCL SACMODEL_PLANE）；坡度角 θ = arccos(|c| / ‖(a,b,c)‖) 以标量 slope_deg 报告，平面以叠加层显示。平面内点为地面，其他所有点为其他。论文未给出的距离阈值和迭代次数在 sim:powerline 上测得（见 README 中的 Plugins 部分）。</translation>
     </message>
+    <message>
+        <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ground by concentric zones (region-wise planes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::PluginMetadata</name>
@@ -2572,8 +3357,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：默认值类型错误</translation>
     </message>
     <message>
-        <source>%1: unknown type '%2'</source>
-        <translation>%1：未知类型 '%2'</translation>
+        <source>%1: unknown type &apos;%2&apos;</source>
+        <translation>%1：未知类型 &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: numeric parameters need min and max</source>
@@ -2584,28 +3369,52 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：min &gt; max</translation>
     </message>
     <message>
-        <source>%1: a choice needs 'choices'</source>
-        <translation>%1：选项类型需要 'choices'</translation>
+        <source>%1: a choice needs &apos;choices&apos;</source>
+        <translation>%1：选项类型需要 &apos;choices&apos;</translation>
     </message>
     <message>
         <source>%1: default is invalid: %2</source>
         <translation>%1：默认值无效：%2</translation>
     </message>
     <message>
-        <source>%1: metadata key 'api' must be an integer</source>
-        <translation>%1：元数据键 'api' 必须是整数</translation>
+        <source>%1: metadata key &apos;api&apos; must be an integer</source>
+        <translation>%1：元数据键 &apos;api&apos; 必须是整数</translation>
     </message>
     <message>
-        <source>%1: parameter '%2' appears twice</source>
-        <translation>%1：参数 '%2' 出现了两次</translation>
+        <source>%1: parameter &apos;%2&apos; appears twice</source>
+        <translation>%1：参数 &apos;%2&apos; 出现了两次</translation>
     </message>
     <message>
         <source>%1: invalid metadata JSON: %2</source>
         <translation>%1：元数据 JSON 无效：%2</translation>
     </message>
     <message>
-        <source>%1: metadata key '%2' must be a non-empty string</source>
-        <translation>%1：元数据键 '%2' 必须是非空字符串</translation>
+        <source>%1: metadata key &apos;%2&apos; must be a non-empty string</source>
+        <translation>%1：元数据键 &apos;%2&apos; 必须是非空字符串</translation>
+    </message>
+    <message>
+        <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: metadata key &apos;requires&apos; must be a list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2619,16 +3428,16 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：已跳过：%2</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin '%2' uses API %3, this LidarBench provides API %4</source>
-        <translation>%1：已跳过：插件 '%2' 使用 API %3，而此 LidarBench 提供 API %4</translation>
+        <source>%1: skipped: plugin &apos;%2&apos; uses API %3, this LidarBench provides API %4</source>
+        <translation>%1：已跳过：插件 &apos;%2&apos; 使用 API %3，而此 LidarBench 提供 API %4</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin '%2' is disabled</source>
-        <translation>%1：已跳过：插件 '%2' 已禁用</translation>
+        <source>%1: skipped: plugin &apos;%2&apos; is disabled</source>
+        <translation>%1：已跳过：插件 &apos;%2&apos; 已禁用</translation>
     </message>
     <message>
-        <source>%1: skipped: plugin id '%2' is already provided by %3</source>
-        <translation>%1：已跳过：插件 id '%2' 已由 %3 提供</translation>
+        <source>%1: skipped: plugin id &apos;%2&apos; is already provided by %3</source>
+        <translation>%1：已跳过：插件 id &apos;%2&apos; 已由 %3 提供</translation>
     </message>
     <message>
         <source>%1: skipped: cannot load: %2</source>
@@ -2647,12 +3456,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：已跳过：其构造函数抛出异常</translation>
     </message>
     <message>
-        <source>unknown algorithm '%1' (available: %2)</source>
-        <translation>未知算法 '%1'（可用：%2）</translation>
+        <source>unknown algorithm &apos;%1&apos; (available: %2)</source>
+        <translation>未知算法 &apos;%1&apos;（可用：%2）</translation>
     </message>
     <message>
-        <source>algorithm '%1' could not be created: %2</source>
-        <translation>无法创建算法 '%1'：%2</translation>
+        <source>algorithm &apos;%1&apos; could not be created: %2</source>
+        <translation>无法创建算法 &apos;%1&apos;：%2</translation>
     </message>
 </context>
 <context>
@@ -2662,95 +3471,95 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>空文件</translation>
     </message>
     <message>
-        <source>not a PLY file (the first line must be 'ply')</source>
-        <translation>不是 PLY 文件（第一行必须是 'ply'）</translation>
+        <source>not a PLY file (the first line must be &apos;ply&apos;)</source>
+        <translation>不是 PLY 文件（第一行必须是 &apos;ply&apos;）</translation>
     </message>
     <message>
-        <source>header line %1: 'format' needs a type and a version</source>
-        <translation>头部第 %1 行：'format' 需要类型和版本</translation>
+        <source>header line %1: &apos;format&apos; needs a type and a version</source>
+        <translation>头部第 %1 行：&apos;format&apos; 需要类型和版本</translation>
     </message>
     <message>
-        <source>header line %1: unknown format '%2'</source>
-        <translation>头部第 %1 行：未知格式 '%2'</translation>
+        <source>header line %1: unknown format &apos;%2&apos;</source>
+        <translation>头部第 %1 行：未知格式 &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>header line %1: 'element' needs a name and a count</source>
-        <translation>头部第 %1 行：'element' 需要名称和数量</translation>
+        <source>header line %1: &apos;element&apos; needs a name and a count</source>
+        <translation>头部第 %1 行：&apos;element&apos; 需要名称和数量</translation>
     </message>
     <message>
-        <source>header line %1: element '%2' has an invalid count '%3'</source>
-        <translation>头部第 %1 行：元素 '%2' 的数量 '%3' 无效</translation>
+        <source>header line %1: element &apos;%2&apos; has an invalid count &apos;%3&apos;</source>
+        <translation>头部第 %1 行：元素 &apos;%2&apos; 的数量 &apos;%3&apos; 无效</translation>
     </message>
     <message>
-        <source>header line %1: 'property' before any 'element'</source>
-        <translation>头部第 %1 行：'property' 出现在任何 'element' 之前</translation>
+        <source>header line %1: &apos;property&apos; before any &apos;element&apos;</source>
+        <translation>头部第 %1 行：&apos;property&apos; 出现在任何 &apos;element&apos; 之前</translation>
     </message>
     <message>
-        <source>header line %1: list count type '%2' must be an integer type</source>
-        <translation>头部第 %1 行：列表计数类型 '%2' 必须是整数类型</translation>
+        <source>header line %1: list count type &apos;%2&apos; must be an integer type</source>
+        <translation>头部第 %1 行：列表计数类型 &apos;%2&apos; 必须是整数类型</translation>
     </message>
     <message>
-        <source>header line %1: unknown property type '%2'</source>
-        <translation>头部第 %1 行：未知属性类型 '%2'</translation>
+        <source>header line %1: unknown property type &apos;%2&apos;</source>
+        <translation>头部第 %1 行：未知属性类型 &apos;%2&apos;</translation>
     </message>
     <message>
         <source>header line %1: malformed property line</source>
         <translation>头部第 %1 行：属性行格式错误</translation>
     </message>
     <message>
-        <source>header line %1: unknown header keyword '%2'</source>
-        <translation>头部第 %1 行：未知头部关键字 '%2'</translation>
+        <source>header line %1: unknown header keyword &apos;%2&apos;</source>
+        <translation>头部第 %1 行：未知头部关键字 &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>no 'end_header': the header is truncated</source>
-        <translation>没有 'end_header'：头部被截断</translation>
+        <source>no &apos;end_header&apos;: the header is truncated</source>
+        <translation>没有 &apos;end_header&apos;：头部被截断</translation>
     </message>
     <message>
-        <source>the header has no 'format' line</source>
-        <translation>头部没有 'format' 行</translation>
+        <source>the header has no &apos;format&apos; line</source>
+        <translation>头部没有 &apos;format&apos; 行</translation>
     </message>
     <message>
-        <source>truncated: element '%1' announces %2 items of at least %3 bytes but only %4 bytes remain</source>
-        <translation>已截断：元素 '%1' 声明有 %2 项，每项至少 %3 字节，但只剩 %4 字节</translation>
+        <source>truncated: element &apos;%1&apos; announces %2 items of at least %3 bytes but only %4 bytes remain</source>
+        <translation>已截断：元素 &apos;%1&apos; 声明有 %2 项，每项至少 %3 字节，但只剩 %4 字节</translation>
     </message>
     <message>
-        <source>element '%1': negative list length</source>
-        <translation>元素 '%1'：列表长度为负</translation>
+        <source>element &apos;%1&apos;: negative list length</source>
+        <translation>元素 &apos;%1&apos;：列表长度为负</translation>
     </message>
     <message>
-        <source>truncated inside element '%1'</source>
-        <translation>在元素 '%1' 内部被截断</translation>
+        <source>truncated inside element &apos;%1&apos;</source>
+        <translation>在元素 &apos;%1&apos; 内部被截断</translation>
     </message>
     <message>
-        <source>truncated: element '%1' announces %2 items but the %3 bytes of ASCII data cannot hold them</source>
-        <translation>已截断：元素 '%1' 声明有 %2 项，但 %3 字节的 ASCII 数据无法容纳这么多项</translation>
+        <source>truncated: element &apos;%1&apos; announces %2 items but the %3 bytes of ASCII data cannot hold them</source>
+        <translation>已截断：元素 &apos;%1&apos; 声明有 %2 项，但 %3 字节的 ASCII 数据无法容纳这么多项</translation>
     </message>
     <message>
-        <source>truncated: the file ends inside element '%1'</source>
-        <translation>已截断：文件在元素 '%1' 内部结束</translation>
+        <source>truncated: the file ends inside element &apos;%1&apos;</source>
+        <translation>已截断：文件在元素 &apos;%1&apos; 内部结束</translation>
     </message>
     <message>
-        <source>line %1: '%2' is not a number</source>
-        <translation>第 %1 行：'%2' 不是数字</translation>
+        <source>line %1: &apos;%2&apos; is not a number</source>
+        <translation>第 %1 行：&apos;%2&apos; 不是数字</translation>
     </message>
     <message>
-        <source>element '%1': invalid list length</source>
-        <translation>元素 '%1'：列表长度无效</translation>
+        <source>element &apos;%1&apos;: invalid list length</source>
+        <translation>元素 &apos;%1&apos;：列表长度无效</translation>
     </message>
     <message>
-        <source>no 'vertex' element</source>
-        <translation>没有 'vertex' 元素</translation>
+        <source>no &apos;vertex&apos; element</source>
+        <translation>没有 &apos;vertex&apos; 元素</translation>
     </message>
 </context>
 <context>
     <name>lb::Pose</name>
     <message>
-        <source>%1: expected x,y,z,roll,pitch,yaw (6 numbers), got '%2'</source>
-        <translation>%1：应为 x,y,z,roll,pitch,yaw（6 个数字），实际为 '%2'</translation>
+        <source>%1: expected x,y,z,roll,pitch,yaw (6 numbers), got &apos;%2&apos;</source>
+        <translation>%1：应为 x,y,z,roll,pitch,yaw（6 个数字），实际为 &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>%1: '%2' is not a number</source>
-        <translation>%1：'%2' 不是数字</translation>
+        <source>%1: &apos;%2&apos; is not a number</source>
+        <translation>%1：&apos;%2&apos; 不是数字</translation>
     </message>
 </context>
 <context>
@@ -2849,12 +3658,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：预设是映射 {plugin, version, parameters}</translation>
     </message>
     <message>
-        <source>%1: preset is for plugin '%2', not '%3'</source>
-        <translation>%1：预设适用于插件 '%2'，而不是 '%3'</translation>
+        <source>%1: preset is for plugin &apos;%2&apos;, not &apos;%3&apos;</source>
+        <translation>%1：预设适用于插件 &apos;%2&apos;，而不是 &apos;%3&apos;</translation>
     </message>
     <message>
-        <source>%1: 'parameters' must be a map key: value</source>
-        <translation>%1：'parameters' 必须是 key: value 映射</translation>
+        <source>%1: &apos;parameters&apos; must be a map key: value</source>
+        <translation>%1：&apos;parameters&apos; 必须是 key: value 映射</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -2926,8 +3735,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
 <context>
     <name>lb::Roi</name>
     <message>
-        <source>--roi '%1': %2</source>
-        <translation>--roi '%1'：%2</translation>
+        <source>--roi &apos;%1&apos;: %2</source>
+        <translation>--roi &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>expected range:MIN-MAX in metres, e.g. range:0-5</source>
@@ -2946,8 +3755,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>应为 box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX（6 个数字），实际为 %1</translation>
     </message>
     <message>
-        <source>'%1' is not a number</source>
-        <translation>'%1' 不是数字</translation>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation>&apos;%1&apos; 不是数字</translation>
     </message>
     <message>
         <source>%1MIN is greater than %1MAX</source>
@@ -2966,8 +3775,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>未知区域；请使用 range:MIN-MAX、box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX 或 channels&gt;=N</translation>
     </message>
     <message>
-        <source>--channel-segment '%1': %2</source>
-        <translation>--channel-segment '%1'：%2</translation>
+        <source>--channel-segment &apos;%1&apos;: %2</source>
+        <translation>--channel-segment &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>expected ZLOW,ZHIGH in metres above the ground, e.g. 0,0.7</source>
@@ -2982,8 +3791,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>ZHIGH 必须大于 ZLOW</translation>
     </message>
     <message>
-        <source>--roi '%1': needs the sensor's laser elevations; the source does not say which sensor it is, so give --sensor NAME --pose x,y,z,roll,pitch,yaw</source>
-        <translation>--roi '%1'：需要传感器的激光仰角；数据源未说明是哪种传感器，请指定 --sensor NAME --pose x,y,z,roll,pitch,yaw</translation>
+        <source>--roi &apos;%1&apos;: needs the sensor&apos;s laser elevations; the source does not say which sensor it is, so give --sensor NAME --pose x,y,z,roll,pitch,yaw</source>
+        <translation>--roi &apos;%1&apos;：需要传感器的激光仰角；数据源未说明是哪种传感器，请指定 --sensor NAME --pose x,y,z,roll,pitch,yaw</translation>
     </message>
     <message>
         <source>channel grid: empty extent or cell size &lt;= 0</source>
@@ -2993,16 +3802,35 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
 <context>
     <name>lb::Runner</name>
     <message>
-        <source>%1: algorithm '%2' failed on frame %3: %4</source>
-        <translation>%1：算法 '%2' 在第 %3 帧上失败：%4</translation>
+        <source>%1: algorithm &apos;%2&apos; failed on frame %3: %4</source>
+        <translation>%1：算法 &apos;%2&apos; 在第 %3 帧上失败：%4</translation>
     </message>
     <message>
-        <source>algorithm '%1' returned %2 point classes for a frame of %3 points</source>
-        <translation>算法 '%1' 为 %3 个点的帧返回了 %2 个点类别</translation>
+        <source>algorithm &apos;%1&apos; returned %2 point classes for a frame of %3 points</source>
+        <translation>算法 &apos;%1&apos; 为 %3 个点的帧返回了 %2 个点类别</translation>
     </message>
     <message>
         <source>%1: holds frames/ (a source dataset); refusing to write predictions over its labels</source>
         <translation>%1：包含 frames/（源数据集）；拒绝用预测结果覆盖其标签</translation>
+    </message>
+</context>
+<context>
+    <name>lb::ScanStructure</name>
+    <message>
+        <source>its coordinates are relative to a survey origin, not to a sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it has too few points with a return</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the elevations of its points do not cluster into laser rings</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3019,8 +3847,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
 <context>
     <name>lb::Sensor</name>
     <message>
-        <source>--sensor: unknown sensor '%1' (known: %2)</source>
-        <translation>--sensor：未知传感器 '%1'（已知：%2）</translation>
+        <source>--sensor: unknown sensor &apos;%1&apos; (known: %2)</source>
+        <translation>--sensor：未知传感器 &apos;%1&apos;（已知：%2）</translation>
     </message>
 </context>
 <context>
@@ -3034,40 +3862,40 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>'%1' must be a list of three numbers</source>
-        <translation>'%1' 必须是包含三个数字的列表</translation>
+        <source>&apos;%1&apos; must be a list of three numbers</source>
+        <translation>&apos;%1&apos; 必须是包含三个数字的列表</translation>
     </message>
     <message>
-        <source>not a session file (no 'lidarbench_session')</source>
-        <translation>不是会话文件（没有 'lidarbench_session'）</translation>
+        <source>not a session file (no &apos;lidarbench_session&apos;)</source>
+        <translation>不是会话文件（没有 &apos;lidarbench_session&apos;）</translation>
     </message>
     <message>
-        <source>unsupported session version '%1'</source>
-        <translation>不支持的会话版本 '%1'</translation>
+        <source>unsupported session version &apos;%1&apos;</source>
+        <translation>不支持的会话版本 &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'parameters' must be a map</source>
-        <translation>'parameters' 必须是映射</translation>
+        <source>&apos;parameters&apos; must be a map</source>
+        <translation>&apos;parameters&apos; 必须是映射</translation>
     </message>
     <message>
-        <source>'color' must be class, intensity, height, ring, prediction or errors</source>
-        <translation>'color' 必须是 class、intensity、height、ring、prediction 或 errors</translation>
+        <source>&apos;color&apos; must be class, intensity, height, ring, prediction or errors</source>
+        <translation>&apos;color&apos; 必须是 class、intensity、height、ring、prediction 或 errors</translation>
     </message>
     <message>
-        <source>'point_size' must be a number in [1, 20]</source>
-        <translation>'point_size' 必须是 [1, 20] 范围内的数字</translation>
+        <source>&apos;point_size&apos; must be a number in [1, 20]</source>
+        <translation>&apos;point_size&apos; 必须是 [1, 20] 范围内的数字</translation>
     </message>
     <message>
-        <source>'view' must be a map</source>
-        <translation>'view' 必须是映射</translation>
+        <source>&apos;view&apos; must be a map</source>
+        <translation>&apos;view&apos; 必须是映射</translation>
     </message>
     <message>
-        <source>unknown key '%1'</source>
-        <translation>未知键 '%1'</translation>
+        <source>unknown key &apos;%1&apos;</source>
+        <translation>未知键 &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'source' is missing</source>
-        <translation>缺少 'source'</translation>
+        <source>&apos;source&apos; is missing</source>
+        <translation>缺少 &apos;source&apos;</translation>
     </message>
 </context>
 <context>
@@ -3096,8 +3924,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
 <context>
     <name>lb::Sim</name>
     <message>
-        <source>bad PLY element line '%1'</source>
-        <translation>PLY 元素行 '%1' 格式错误</translation>
+        <source>bad PLY element line &apos;%1&apos;</source>
+        <translation>PLY 元素行 &apos;%1&apos; 格式错误</translation>
     </message>
     <message>
         <source>the PLY header declares more elements than the file holds</source>
@@ -3124,8 +3952,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>网格文件无法读取或大于 1 GiB</translation>
     </message>
     <message>
-        <source>unknown mesh format '%1' (expected .ply, .obj or .stl)</source>
-        <translation>未知网格格式 '%1'（应为 .ply、.obj 或 .stl）</translation>
+        <source>unknown mesh format &apos;%1&apos; (expected .ply, .obj or .stl)</source>
+        <translation>未知网格格式 &apos;%1&apos;（应为 .ply、.obj 或 .stl）</translation>
     </message>
     <message>
         <source>cannot read the mesh: %1</source>
@@ -3164,56 +3992,48 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>Embree：%1</translation>
     </message>
     <message>
-        <source>'options' must be a map of name: default or name: {default, min, max, description}</source>
-        <translation>'options' 必须是 name: default 或 name: {default, min, max, description} 形式的映射</translation>
+        <source>&apos;options&apos; must be a map of name: default or name: {default, min, max, description}</source>
+        <translation>&apos;options&apos; 必须是 name: default 或 name: {default, min, max, description} 形式的映射</translation>
     </message>
     <message>
-        <source>option names are lower-case words ([a-z][a-z0-9_]*), not '%1'</source>
-        <translation>选项名称必须是小写单词（[a-z][a-z0-9_]*），而不是 '%1'</translation>
+        <source>option names are lower-case words ([a-z][a-z0-9_]*), not &apos;%1&apos;</source>
+        <translation>选项名称必须是小写单词（[a-z][a-z0-9_]*），而不是 &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'%1' is an option of every sim: source; a scene cannot redefine it</source>
-        <translation>'%1' 是所有 sim: 数据源共有的选项；场景不能重新定义它</translation>
+        <source>&apos;%1&apos; is an option of every sim: source; a scene cannot redefine it</source>
+        <translation>&apos;%1&apos; 是所有 sim: 数据源共有的选项；场景不能重新定义它</translation>
     </message>
     <message>
-        <source>option '%1' needs min ≤ default ≤ max</source>
-        <translation>选项 '%1' 需要满足 min ≤ default ≤ max</translation>
+        <source>option &apos;%1&apos; needs min ≤ default ≤ max</source>
+        <translation>选项 &apos;%1&apos; 需要满足 min ≤ default ≤ max</translation>
     </message>
     <message>
         <source>%1: a scene file must be a map (name, options, sensor, primitives, …)</source>
         <translation>%1：场景文件必须是映射（name、options、sensor、primitives、…）</translation>
     </message>
     <message>
-        <source>missing key 'name'</source>
-        <translation>缺少键 'name'</translation>
+        <source>missing key &apos;name&apos;</source>
+        <translation>缺少键 &apos;name&apos;</translation>
     </message>
     <message>
-        <source>unknown generator '%1' (expected %2)</source>
-        <translation>未知生成器 '%1'（应为 %2）</translation>
+        <source>unknown generator &apos;%1&apos; (expected %2)</source>
+        <translation>未知生成器 &apos;%1&apos;（应为 %2）</translation>
     </message>
     <message>
-        <source>'coordinates' must be sensor or world</source>
-        <translation>'coordinates' 必须是 sensor 或 world</translation>
+        <source>&apos;coordinates&apos; must be sensor or world</source>
+        <translation>&apos;coordinates&apos; 必须是 sensor 或 world</translation>
     </message>
     <message>
-        <source>%1: unknown option '%2' (options: %3)</source>
-        <translation>%1：未知选项 '%2'（可用选项：%3）</translation>
+        <source>%1: unknown option &apos;%2&apos; (options: %3)</source>
+        <translation>%1：未知选项 &apos;%2&apos;（可用选项：%3）</translation>
     </message>
     <message>
-        <source>%1: option '%2' = %3 is outside [%4, %5]</source>
-        <translation>%1：选项 '%2' = %3 超出 [%4, %5] 范围</translation>
+        <source>%1: option &apos;%2&apos; = %3 is outside [%4, %5]</source>
+        <translation>%1：选项 &apos;%2&apos; = %3 超出 [%4, %5] 范围</translation>
     </message>
     <message>
-        <source>missing key 'model' (a sensor name such as vlp16)</source>
-        <translation>缺少键 'model'（传感器名称，例如 vlp16）</translation>
-    </message>
-    <message>
-        <source>use either 'keyframes' or 'velocity'/'yaw_rate'</source>
-        <translation>请使用 'keyframes' 或 'velocity'/'yaw_rate' 之一</translation>
-    </message>
-    <message>
-        <source>'keyframes' must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation>'keyframes' 必须是 {t, x, y, z, roll, pitch, yaw} 的列表</translation>
+        <source>missing key &apos;model&apos; (a sensor name such as vlp16)</source>
+        <translation>缺少键 &apos;model&apos;（传感器名称，例如 vlp16）</translation>
     </message>
     <message>
         <source>each keyframe must be a map {t, x, y, z, roll, pitch, yaw}</source>
@@ -3228,16 +4048,16 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：场景文件不存在</translation>
     </message>
     <message>
-        <source>unknown scene '%1' (built in: %2; or a scene .yaml file)</source>
-        <translation>未知场景 '%1'（内置：%2；或场景 .yaml 文件）</translation>
+        <source>unknown scene &apos;%1&apos; (built in: %2; or a scene .yaml file)</source>
+        <translation>未知场景 &apos;%1&apos;（内置：%2；或场景 .yaml 文件）</translation>
     </message>
     <message>
         <source>%1: a scene file must be a map</source>
         <translation>%1：场景文件必须是映射</translation>
     </message>
     <message>
-        <source>%1: object '%2' already has class %3</source>
-        <translation>%1：目标 '%2' 已有类别 %3</translation>
+        <source>%1: object &apos;%2&apos; already has class %3</source>
+        <translation>%1：目标 &apos;%2&apos; 已有类别 %3</translation>
     </message>
     <message>
         <source>%1: more than %2 objects in one scene</source>
@@ -3256,116 +4076,116 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：某个网格三角形引用了顶点 %2（共 %3 个）</translation>
     </message>
     <message>
-        <source>missing key '%1'</source>
-        <translation>缺少键 '%1'</translation>
+        <source>missing key &apos;%1&apos;</source>
+        <translation>缺少键 &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'%1' must be a map</source>
-        <translation>'%1' 必须是映射</translation>
+        <source>&apos;%1&apos; must be a map</source>
+        <translation>&apos;%1&apos; 必须是映射</translation>
     </message>
     <message>
-        <source>bad expression '%1': %2</source>
-        <translation>表达式 '%1' 错误：%2</translation>
+        <source>bad expression &apos;%1&apos;: %2</source>
+        <translation>表达式 &apos;%1&apos; 错误：%2</translation>
     </message>
     <message>
-        <source>'%1' is not finite</source>
-        <translation>'%1' 不是有限值</translation>
+        <source>&apos;%1&apos; is not finite</source>
+        <translation>&apos;%1&apos; 不是有限值</translation>
     </message>
     <message>
-        <source>'%1' must be a number</source>
-        <translation>'%1' 必须是数字</translation>
+        <source>&apos;%1&apos; must be a number</source>
+        <translation>&apos;%1&apos; 必须是数字</translation>
     </message>
     <message>
-        <source>'%1' must be a finite number</source>
-        <translation>'%1' 必须是有限数字</translation>
+        <source>&apos;%1&apos; must be a finite number</source>
+        <translation>&apos;%1&apos; 必须是有限数字</translation>
     </message>
     <message>
-        <source>'%1' must be a number, not '%2'</source>
-        <translation>'%1' 必须是数字，而不是 '%2'</translation>
+        <source>&apos;%1&apos; must be a number, not &apos;%2&apos;</source>
+        <translation>&apos;%1&apos; 必须是数字，而不是 &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>'%1' must not be negative (got %2)</source>
-        <translation>'%1' 不能为负（实际为 %2）</translation>
+        <source>&apos;%1&apos; must not be negative (got %2)</source>
+        <translation>&apos;%1&apos; 不能为负（实际为 %2）</translation>
     </message>
     <message>
-        <source>'%1' must be positive (got %2)</source>
-        <translation>'%1' 必须为正（实际为 %2）</translation>
+        <source>&apos;%1&apos; must be positive (got %2)</source>
+        <translation>&apos;%1&apos; 必须为正（实际为 %2）</translation>
     </message>
     <message>
-        <source>'%1' must be an integer in [%2, %3]</source>
-        <translation>'%1' 必须是 [%2, %3] 范围内的整数</translation>
+        <source>&apos;%1&apos; must be an integer in [%2, %3]</source>
+        <translation>&apos;%1&apos; 必须是 [%2, %3] 范围内的整数</translation>
     </message>
     <message>
-        <source>'%1' must be a list of 3 numbers</source>
-        <translation>'%1' 必须是包含 3 个数字的列表</translation>
+        <source>&apos;%1&apos; must be a list of 3 numbers</source>
+        <translation>&apos;%1&apos; 必须是包含 3 个数字的列表</translation>
     </message>
     <message>
-        <source>'%1' must be a list of 2 numbers</source>
-        <translation>'%1' 必须是包含 2 个数字的列表</translation>
+        <source>&apos;%1&apos; must be a list of 2 numbers</source>
+        <translation>&apos;%1&apos; 必须是包含 2 个数字的列表</translation>
     </message>
     <message>
-        <source>'%1' must be a text</source>
-        <translation>'%1' 必须是文本</translation>
+        <source>&apos;%1&apos; must be a text</source>
+        <translation>&apos;%1&apos; 必须是文本</translation>
     </message>
     <message>
-        <source>'%1' must have positive components</source>
-        <translation>'%1' 的各分量必须为正</translation>
+        <source>&apos;%1&apos; must have positive components</source>
+        <translation>&apos;%1&apos; 的各分量必须为正</translation>
     </message>
     <message>
-        <source>'primitives' must be a list</source>
-        <translation>'primitives' 必须是列表</translation>
+        <source>&apos;primitives&apos; must be a list</source>
+        <translation>&apos;primitives&apos; 必须是列表</translation>
     </message>
     <message>
         <source>each primitive must be a map {type, class, …}</source>
         <translation>每个图元必须是映射 {type, class, …}</translation>
     </message>
     <message>
-        <source>a primitive needs a 'type' (box, cylinder, cone, sphere, terrain, wire, mesh)</source>
-        <translation>图元需要 'type'（box、cylinder、cone、sphere、terrain、wire、mesh）</translation>
+        <source>a primitive needs a &apos;type&apos; (box, cylinder, cone, sphere, terrain, wire, mesh)</source>
+        <translation>图元需要 &apos;type&apos;（box、cylinder、cone、sphere、terrain、wire、mesh）</translation>
     </message>
     <message>
-        <source>a primitive needs a 'class' (a name or id of the class table)</source>
-        <translation>图元需要 'class'（类别表中的名称或 id）</translation>
+        <source>a primitive needs a &apos;class&apos; (a name or id of the class table)</source>
+        <translation>图元需要 &apos;class&apos;（类别表中的名称或 id）</translation>
     </message>
     <message>
-        <source>'reflectivity' must be within 0–10</source>
-        <translation>'reflectivity' 必须在 0–10 范围内</translation>
+        <source>&apos;reflectivity&apos; must be within 0–10</source>
+        <translation>&apos;reflectivity&apos; 必须在 0–10 范围内</translation>
     </message>
     <message>
-        <source>'from' and 'to' must differ</source>
-        <translation>'from' 和 'to' 必须不同</translation>
+        <source>&apos;from&apos; and &apos;to&apos; must differ</source>
+        <translation>&apos;from&apos; 和 &apos;to&apos; 必须不同</translation>
     </message>
     <message>
-        <source>'base' and 'apex' must differ</source>
-        <translation>'base' 和 'apex' 必须不同</translation>
+        <source>&apos;base&apos; and &apos;apex&apos; must differ</source>
+        <translation>&apos;base&apos; 和 &apos;apex&apos; 必须不同</translation>
     </message>
     <message>
-        <source>'size' must have positive components</source>
-        <translation>'size' 的各分量必须为正</translation>
+        <source>&apos;size&apos; must have positive components</source>
+        <translation>&apos;size&apos; 的各分量必须为正</translation>
     </message>
     <message>
-        <source>'slope' must be within ±80 degrees</source>
-        <translation>'slope' 必须在 ±80 度以内</translation>
+        <source>&apos;slope&apos; must be within ±80 degrees</source>
+        <translation>&apos;slope&apos; 必须在 ±80 度以内</translation>
     </message>
     <message>
-        <source>a mesh needs a 'file' (PLY, OBJ or STL)</source>
-        <translation>网格需要 'file'（PLY、OBJ 或 STL）</translation>
+        <source>a mesh needs a &apos;file&apos; (PLY, OBJ or STL)</source>
+        <translation>网格需要 &apos;file&apos;（PLY、OBJ 或 STL）</translation>
     </message>
     <message>
-        <source>unknown primitive type '%1' (expected box, cylinder, cone, sphere, terrain, wire or mesh)</source>
-        <translation>未知图元类型 '%1'（应为 box、cylinder、cone、sphere、terrain、wire 或 mesh）</translation>
+        <source>unknown primitive type &apos;%1&apos; (expected box, cylinder, cone, sphere, terrain, wire or mesh)</source>
+        <translation>未知图元类型 &apos;%1&apos;（应为 box、cylinder、cone、sphere、terrain、wire 或 mesh）</translation>
     </message>
     <message>
-        <source>'%1' must not be negative</source>
-        <translation>'%1' 不能为负</translation>
+        <source>&apos;%1&apos; must not be negative</source>
+        <translation>&apos;%1&apos; 不能为负</translation>
     </message>
     <message>
-        <source>'%1' must be positive</source>
-        <translation>'%1' 必须为正</translation>
+        <source>&apos;%1&apos; must be positive</source>
+        <translation>&apos;%1&apos; 必须为正</translation>
     </message>
     <message>
-        <source>'product_id' must be a byte (0–255 or 0x00–0xff)</source>
-        <translation>'product_id' 必须是一个字节（0–255 或 0x00–0xff）</translation>
+        <source>&apos;product_id&apos; must be a byte (0–255 or 0x00–0xff)</source>
+        <translation>&apos;product_id&apos; 必须是一个字节（0–255 或 0x00–0xff）</translation>
     </message>
     <message>
         <source>the sensor does not match the %1 packet format (%2)</source>
@@ -3412,8 +4232,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>传感器文件必须是映射（name、kind、…）</translation>
     </message>
     <message>
-        <source>'kind' must be spinning, servo2d or mems, not '%1'</source>
-        <translation>'kind' 必须是 spinning、servo2d 或 mems，而不是 '%1'</translation>
+        <source>&apos;kind&apos; must be spinning, servo2d or mems, not &apos;%1&apos;</source>
+        <translation>&apos;kind&apos; 必须是 spinning、servo2d 或 mems，而不是 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>rate needs min ≤ default ≤ max ≤ 1000 Hz</source>
@@ -3424,20 +4244,20 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>range 需要满足 0 ≤ min &lt; max ≤ 100000 m</translation>
     </message>
     <message>
-        <source>'dropout' is a probability (0–1)</source>
-        <translation>'dropout' 是概率值（0–1）</translation>
+        <source>&apos;dropout&apos; is a probability (0–1)</source>
+        <translation>&apos;dropout&apos; 是概率值（0–1）</translation>
     </message>
     <message>
-        <source>'%1' does not apply to a %2 sensor</source>
-        <translation>'%1' 不适用于 %2 传感器</translation>
+        <source>&apos;%1&apos; does not apply to a %2 sensor</source>
+        <translation>&apos;%1&apos; 不适用于 %2 传感器</translation>
     </message>
     <message>
-        <source>'lasers_per_firing' must be 1–%1</source>
-        <translation>'lasers_per_firing' 必须为 1–%1</translation>
+        <source>&apos;lasers_per_firing&apos; must be 1–%1</source>
+        <translation>&apos;lasers_per_firing&apos; 必须为 1–%1</translation>
     </message>
     <message>
-        <source>'lasers' must be a non-empty list</source>
-        <translation>'lasers' 必须是非空列表</translation>
+        <source>&apos;lasers&apos; must be a non-empty list</source>
+        <translation>&apos;lasers&apos; 必须是非空列表</translation>
     </message>
     <message>
         <source>at most %1 lasers</source>
@@ -3448,32 +4268,32 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>每个激光器必须是映射 {elevation, …}</translation>
     </message>
     <message>
-        <source>'elevation' must be within (-90, 90) degrees</source>
-        <translation>'elevation' 必须在 (-90, 90) 度范围内</translation>
+        <source>&apos;elevation&apos; must be within (-90, 90) degrees</source>
+        <translation>&apos;elevation&apos; 必须在 (-90, 90) 度范围内</translation>
     </message>
     <message>
-        <source>'azimuth_offset' must be within [-180, 180] degrees</source>
-        <translation>'azimuth_offset' 必须在 [-180, 180] 度范围内</translation>
+        <source>&apos;azimuth_offset&apos; must be within [-180, 180] degrees</source>
+        <translation>&apos;azimuth_offset&apos; 必须在 [-180, 180] 度范围内</translation>
     </message>
     <message>
-        <source>'vertical_offset' must be within 1 m</source>
-        <translation>'vertical_offset' 必须在 1 m 以内</translation>
+        <source>&apos;vertical_offset&apos; must be within 1 m</source>
+        <translation>&apos;vertical_offset&apos; 必须在 1 m 以内</translation>
     </message>
     <message>
         <source>the laser fires outside its sequence (time_us must be within [0, sequence_us])</source>
         <translation>激光器在其序列之外发射（time_us 必须在 [0, sequence_us] 范围内）</translation>
     </message>
     <message>
-        <source>velodyne 'model' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>velodyne 的 'model' 必须是 vlp16、vlp16_hires、hdl32e 或 vlp32c</translation>
+        <source>velodyne &apos;model&apos; must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
+        <translation>velodyne 的 &apos;model&apos; 必须是 vlp16、vlp16_hires、hdl32e 或 vlp32c</translation>
     </message>
     <message>
         <source>a Velodyne data block holds 32 channels: firings_per_block × lasers must be 32</source>
         <translation>一个 Velodyne 数据块包含 32 个通道：firings_per_block × lasers 必须等于 32</translation>
     </message>
     <message>
-        <source>'fan' must be at most 360 degrees</source>
-        <translation>'fan' 最多为 360 度</translation>
+        <source>&apos;fan&apos; must be at most 360 degrees</source>
+        <translation>&apos;fan&apos; 最多为 360 度</translation>
     </message>
     <message>
         <source>servo needs -90 ≤ min ≤ max ≤ 90 degrees</source>
@@ -3484,28 +4304,28 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>视场必须在 180° × 170° 以内</translation>
     </message>
     <message>
-        <source>'columns' and 'rows' must be 1–100000</source>
-        <translation>'columns' 和 'rows' 必须为 1–100000</translation>
+        <source>&apos;columns&apos; and &apos;rows&apos; must be 1–100000</source>
+        <translation>&apos;columns&apos; 和 &apos;rows&apos; 必须为 1–100000</translation>
     </message>
     <message>
-        <source>'pattern' must be raster or lissajous</source>
-        <translation>'pattern' 必须是 raster 或 lissajous</translation>
+        <source>&apos;pattern&apos; must be raster or lissajous</source>
+        <translation>&apos;pattern&apos; 必须是 raster 或 lissajous</translation>
     </message>
     <message>
         <source>%1 rays per frame (at most %2; lower the resolution or raise the rate)</source>
         <translation>每帧 %1 条光线（最多 %2 条；请降低分辨率或提高频率）</translation>
     </message>
     <message>
-        <source>unknown sensor '%1' (built in: %2; or a sensor .yaml file)</source>
-        <translation>未知传感器 '%1'（内置：%2；或传感器 .yaml 文件）</translation>
+        <source>unknown sensor &apos;%1&apos; (built in: %2; or a sensor .yaml file)</source>
+        <translation>未知传感器 &apos;%1&apos;（内置：%2；或传感器 .yaml 文件）</translation>
     </message>
     <message>
-        <source>option '%1' needs a number, not '%2'</source>
-        <translation>选项 '%1' 需要数字，而不是 '%2'</translation>
+        <source>option &apos;%1&apos; needs a number, not &apos;%2&apos;</source>
+        <translation>选项 &apos;%1&apos; 需要数字，而不是 &apos;%2&apos;</translation>
     </message>
     <message>
-        <source>option '%1' = %2 is outside [%3, %4]</source>
-        <translation>选项 '%1' = %2 超出 [%3, %4] 范围</translation>
+        <source>option &apos;%1&apos; = %2 is outside [%3, %4]</source>
+        <translation>选项 &apos;%1&apos; = %2 超出 [%3, %4] 范围</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
@@ -3516,20 +4336,20 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>未指定场景（sim:conveyor、sim:powerline、sim:crane_yard、sim:room 或 sim:FILE.yaml）</translation>
     </message>
     <message>
-        <source>'%1' is not key=value</source>
-        <translation>'%1' 不是 key=value 形式</translation>
+        <source>&apos;%1&apos; is not key=value</source>
+        <translation>&apos;%1&apos; 不是 key=value 形式</translation>
     </message>
     <message>
-        <source>option '%1' given twice</source>
-        <translation>选项 '%1' 被指定了两次</translation>
+        <source>option &apos;%1&apos; given twice</source>
+        <translation>选项 &apos;%1&apos; 被指定了两次</translation>
     </message>
     <message>
-        <source>'seed' must be a non-negative integer, not '%1'</source>
-        <translation>'seed' 必须是非负整数，而不是 '%1'</translation>
+        <source>&apos;seed&apos; must be a non-negative integer, not &apos;%1&apos;</source>
+        <translation>&apos;seed&apos; 必须是非负整数，而不是 &apos;%1&apos;</translation>
     </message>
     <message>
-        <source>'frames' must be a positive integer, not '%1'</source>
-        <translation>'frames' 必须是正整数，而不是 '%1'</translation>
+        <source>&apos;frames&apos; must be a positive integer, not &apos;%1&apos;</source>
+        <translation>&apos;frames&apos; 必须是正整数，而不是 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>internal: the decoder produced frame %1 after %2 frames</source>
@@ -3554,6 +4374,38 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>simulator: frame %1 does not exist</source>
         <translation>仿真器：第 %1 帧不存在</translation>
+    </message>
+    <message>
+        <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no such trajectory file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3705,10 +4557,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>打开点云</translation>
     </message>
     <message>
-        <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.yaml *.yml);;All files (*)</source>
-        <translation>点云和会话 (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.yaml *.yml);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>Open a dataset root</source>
         <translation>打开数据集根目录</translation>
     </message>
@@ -3717,8 +4565,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>打开 Velodyne 捕获文件</translation>
     </message>
     <message>
-        <source>Captures (*.pcap);;All files (*)</source>
-        <translation>捕获文件 (*.pcap);;所有文件 (*)</translation>
+        <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3835,6 +4687,26 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>Slope angle estimation</source>
         <translation>坡度角估计</translation>
     </message>
+    <message>
+        <source>Other (outside named stages)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Levelling on the ground plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Concentric zone model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region-wise plane fitting</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Region checks and labels</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::StageView</name>
@@ -3925,6 +4797,61 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>Frame %1: %2 points, %3 in the ROI, %4 detections</source>
         <translation>第 %1 帧：%2 个点，ROI 内 %3 个，%4 个检测结果</translation>
     </message>
+    <message>
+        <source>Score all classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring all classes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scoring %1 (the classes %2 predicts)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::SweepPlots</name>
+    <message>
+        <source>best of the other parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation type="unfinished">平均</translation>
+    </message>
+    <message>
+        <source>combinations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Precision-recall of </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>recall</source>
+        <translation type="unfinished">召回率</translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished">精确率</translation>
+    </message>
+    <message>
+        <source>Pareto set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objective vs time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean total time per frame (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::TerrainSlope</name>
@@ -3952,18 +4879,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
 <context>
     <name>lb::Timeline</name>
     <message>
-        <source>Previous frame</source>
-        <translation>上一帧</translation>
-    </message>
-    <message>
-        <source>Play / pause</source>
-        <translation>播放/暂停</translation>
-    </message>
-    <message>
-        <source>Next frame</source>
-        <translation>下一帧</translation>
-    </message>
-    <message>
         <source>Scrub through the recording</source>
         <translation>拖动浏览录制内容</translation>
     </message>
@@ -3980,20 +4895,40 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>以每秒帧数表示的回放速率</translation>
     </message>
     <message>
-        <source>%1 / %2</source>
-        <translation>%1 / %2</translation>
-    </message>
-    <message>
-        <source>%1 / ∞</source>
-        <translation>%1 / ∞</translation>
-    </message>
-    <message>
         <source>frame %1</source>
         <translation>第 %1 帧</translation>
     </message>
     <message>
         <source>dropped (slow processing) %1</source>
         <translation>已丢弃（处理过慢）%1</translation>
+    </message>
+    <message>
+        <source>First frame (Ctrl+Home)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Previous frame (Ctrl+Left)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play / pause (Space)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Next frame (Ctrl+Right)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last frame (Ctrl+End)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · %2 / %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>frame %1 · %2 / ∞</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -4033,6 +4968,579 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>%1 frames timed · %2 read · %3 dropped (processing slower than the source)</source>
         <translation>已计时 %1 帧 · 已读取 %2 帧 · 已丢弃 %3 帧（处理速度慢于数据源）</translation>
+    </message>
+    <message>
+        <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::Tune</name>
+    <message>
+        <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: an unbounded source needs --frames N</source>
+        <translation type="unfinished">%1：无界数据源需要 --frames N</translation>
+    </message>
+    <message>
+        <source>%1: no part.json (not the output of sweep --shard)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: missing (incomplete sweep part)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: truncated record</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: no sweep parts given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 and %2 are parts of different sweeps</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: shard %2/%3 is out of range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: shard %2/%3 given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard %1/%2 of the sweep is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: combination %1 appears in two parts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: the parts hold %1 of %2 combinations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: unreadable sweep record near &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--split %1: %2 has %3 frames, too few to split</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give at least one --vary KEY=…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: empty list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--max-ms must be positive</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--match-radius must be a positive number of metres</source>
+        <translation type="unfinished">--match-radius 必须是以米为单位的正数</translation>
+    </message>
+    <message>
+        <source>--split must be a fraction between 0 and 1 (exclusive)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--split and --validate exclude each other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the number of validated combinations must be at least 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: give at least one SOURCE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard I/N needs 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: more than %1 combinations; vary fewer values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: does not belong to this sweep; remove the work area</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a range is LO:HI:STEP (three numbers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an integer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the step must be positive, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>LO is greater than HI</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; must stay within [%2, %3]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 values; at most %2 per parameter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <translation type="unfinished">未知参数 &apos;%1&apos;（已知参数：%2）</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is varied twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>empty value in the list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>value &apos;%1&apos; given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::TunePanel</name>
+    <message>
+        <source>Apply tuned parameters (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a plugin on the Algorithm panel first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a parameter to vary.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a source first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>There is no frame on screen.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The session has no labeled frames yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mean ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Running %n combination(s)…</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Canceling…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not eligible</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 over two parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 against %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Canceled after %n combination(s); nothing was applied or written.</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Combination %1 has not finished.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Algorithm panel already shows %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run a sweep first: there is no combination to save.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Saved %1 as %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tune</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Algorithm</source>
+        <translation type="unfinished">算法(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Tune…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sweep one or two parameters and apply the best combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation type="unfinished">编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Vary:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;And:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Points IoU</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects accuracy TP / (TP + FN + FP)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Objects F1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>of</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Objective:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame on screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All frames of the source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labeled frames of the session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at most </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Frames:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Grid (every combination)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refine (grid, then halve the steps around the best)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no time budget</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combinations slower than this (mean total per frame) cannot be the best</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Search:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Region:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Run Sweep</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run every combination on the frames (Enter)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">取消</translation>
+    </message>
+    <message>
+        <source>Stop the sweep; nothing is applied or written (Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%v / %m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a point or a cell to apply that combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click a row to apply that combination to the Algorithm panel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as &amp;Preset…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the selected combination (else the best) as a preset YAML</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Undo %1 (Ctrl+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Redo %1 (Ctrl+Shift+Z)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save preset</source>
+        <translation type="unfinished">保存预设</translation>
+    </message>
+    <message>
+        <source>Presets (*.yaml)</source>
+        <translation type="unfinished">预设 (*.yaml)</translation>
+    </message>
+    <message>
+        <source>%1: a live source can only be tuned on the frame on screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the frame on screen has no labels to score against</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: an unbounded source needs a frame limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>lb::TuneVaryRow</name>
+    <message>
+        <source>Range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>List</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A range from low to high (inclusive) in steps, or a list of values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Lowest value</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Highest value (included when the steps reach it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step between values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>values, comma-separated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>— none —</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n value(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4074,12 +5582,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：第 %2 帧的读取结果与打开捕获文件时不同（文件是否被修改过？）</translation>
     </message>
     <message>
-        <source>--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>--model：'%1' 必须是 vlp16、vlp16_hires、hdl32e 或 vlp32c</translation>
+        <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
+        <translation>--model：&apos;%1&apos; 必须是 vlp16、vlp16_hires、hdl32e 或 vlp32c</translation>
     </message>
     <message>
-        <source>--return: '%1' must be strongest, last or dual</source>
-        <translation>--return：'%1' 必须是 strongest、last 或 dual</translation>
+        <source>--return: &apos;%1&apos; must be strongest, last or dual</source>
+        <translation>--return：&apos;%1&apos; 必须是 strongest、last 或 dual</translation>
     </message>
     <message>
         <source>--cut-angle must be in [0, 360)</source>
@@ -4102,8 +5610,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：捕获文件只包含 %2 回波；将解码这些回波（--return %3 需要双回波捕获文件）</translation>
     </message>
     <message>
-        <source>%1: '%2' is not an IPv4 address (a.b.c.d)</source>
-        <translation>%1：'%2' 不是 IPv4 地址（a.b.c.d）</translation>
+        <source>%1: &apos;%2&apos; is not an IPv4 address (a.b.c.d)</source>
+        <translation>%1：&apos;%2&apos; 不是 IPv4 地址（a.b.c.d）</translation>
     </message>
     <message>
         <source>%1: expected udp://ADDR:PORT (e.g. udp://0.0.0.0:2368)</source>
@@ -4161,20 +5669,28 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>%1: record %2 is damaged (%3), before any Velodyne data</source>
         <translation>%1：记录 %2 已损坏（%3），尚无任何 Velodyne 数据</translation>
     </message>
+    <message>
+        <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: laser_id %2 is out of range or repeated</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::Yaml</name>
     <message>
-        <source>%1: '%2' must be %3</source>
-        <translation>%1：'%2' 必须是 %3</translation>
+        <source>%1: &apos;%2&apos; must be %3</source>
+        <translation>%1：&apos;%2&apos; 必须是 %3</translation>
     </message>
     <message>
-        <source>%1: unknown key '%2' (expected one of: %3)</source>
-        <translation>%1：未知键 '%2'（应为以下之一：%3）</translation>
+        <source>%1: unknown key &apos;%2&apos; (expected one of: %3)</source>
+        <translation>%1：未知键 &apos;%2&apos;（应为以下之一：%3）</translation>
     </message>
     <message>
-        <source>%1: missing key '%2'</source>
-        <translation>%1：缺少键 '%2'</translation>
+        <source>%1: missing key &apos;%2&apos;</source>
+        <translation>%1：缺少键 &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1:%2:%3: YAML syntax error: %4</source>
@@ -4188,8 +5704,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>显示此帮助。</translation>
     </message>
     <message>
-        <source>usage: lidarbench-cli %1 (see 'lidarbench-cli %2 --help')</source>
-        <translation>用法：lidarbench-cli %1（参见 'lidarbench-cli %2 --help'）</translation>
+        <source>usage: lidarbench-cli %1 (see &apos;lidarbench-cli %2 --help&apos;)</source>
+        <translation>用法：lidarbench-cli %1（参见 &apos;lidarbench-cli %2 --help&apos;）</translation>
     </message>
     <message>
         <source>Set a parameter (repeatable).</source>
@@ -4212,10 +5728,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>要保留的 Velodyne 回波：strongest、last 或 dual。</translation>
     </message>
     <message>
-        <source>Velodyne model: vlp16, vlp16_hires, hdl32e or vlp32c.</source>
-        <translation>Velodyne 型号：vlp16、vlp16_hires、hdl32e 或 vlp32c。</translation>
-    </message>
-    <message>
         <source>Azimuth where rotations are split (degrees).</source>
         <translation>分割旋转圈的方位角（度）。</translation>
     </message>
@@ -4232,20 +5744,16 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>实时 UDP：仅接受来自此地址的数据包。</translation>
     </message>
     <message>
-        <source>--%1: '%2' is not a number</source>
-        <translation>--%1：'%2' 不是数字</translation>
+        <source>--%1: &apos;%2&apos; is not a number</source>
+        <translation>--%1：&apos;%2&apos; 不是数字</translation>
     </message>
     <message>
-        <source>--%1: '%2' must be an integer in [%3, %4]</source>
-        <translation>--%1：'%2' 必须是 [%3, %4] 范围内的整数</translation>
+        <source>--%1: &apos;%2&apos; must be an integer in [%3, %4]</source>
+        <translation>--%1：&apos;%2&apos; 必须是 [%3, %4] 范围内的整数</translation>
     </message>
     <message>
-        <source>--return: '%1' must be strongest, last or dual</source>
-        <translation>--return：'%1' 必须是 strongest、last 或 dual</translation>
-    </message>
-    <message>
-        <source>--model: '%1' must be vlp16, vlp16_hires, hdl32e or vlp32c</source>
-        <translation>--model：'%1' 必须是 vlp16、vlp16_hires、hdl32e 或 vlp32c</translation>
+        <source>--return: &apos;%1&apos; must be strongest, last or dual</source>
+        <translation>--return：&apos;%1&apos; 必须是 strongest、last 或 dual</translation>
     </message>
     <message>
         <source>--cut-angle must be in [0, 360)</source>
@@ -4266,10 +5774,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>%1: an unbounded source needs --frames N</source>
         <translation>%1：无界数据源需要 --frames N</translation>
-    </message>
-    <message>
-        <source>Output format: pcd, ply, las, bin or csv.</source>
-        <translation>输出格式：pcd、ply、las、bin 或 csv。</translation>
     </message>
     <message>
         <source>convert: --format pcap is only written by simulate</source>
@@ -4316,8 +5820,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>内存不足</translation>
     </message>
     <message>
-        <source>unknown command '%1' (see --help)</source>
-        <translation>未知命令 '%1'（参见 --help）</translation>
+        <source>unknown command &apos;%1&apos; (see --help)</source>
+        <translation>未知命令 &apos;%1&apos;（参见 --help）</translation>
     </message>
     <message>
         <source>Usage: lidarbench-cli COMMAND [options]   (lidarbench-cli COMMAND --help for details)</source>
@@ -4328,10 +5832,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>命令：</translation>
     </message>
     <message>
-        <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap), a dataset root, udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation>SOURCE 可以是文件（pcd、ply、las、csv/xyz/txt、KITTI bin、pcap）、数据集根目录、udp://ADDR:PORT 或 sim:NAME[?key=value&amp;...]。</translation>
-    </message>
-    <message>
         <source>Exit codes: 0 success, 1 bad input or failure, 2 bad usage.</source>
         <translation>退出码：0 成功，1 输入错误或失败，2 用法错误。</translation>
     </message>
@@ -4340,16 +5840,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>每帧运行 R 次（默认 1）。</translation>
     </message>
     <message>
-        <source>Write the JSON report to F ('-' = standard output).</source>
-        <translation>将 JSON 报告写入 F（'-' = 标准输出）。</translation>
+        <source>Write the JSON report to F (&apos;-&apos; = standard output).</source>
+        <translation>将 JSON 报告写入 F（&apos;-&apos; = 标准输出）。</translation>
     </message>
     <message>
         <source>%1 on %2: %3 frames x %4 runs, %5 points per frame</source>
         <translation>%1 在 %2 上：%3 帧 x %4 次运行，每帧 %5 个点</translation>
-    </message>
-    <message>
-        <source>throughput: %1 frames/s, %2 points/s (from the mean total stage time)</source>
-        <translation>吞吐量：%1 帧/s，%2 点/s（根据各阶段总时间的平均值）</translation>
     </message>
     <message>
         <source>Dataset root whose labels/ and objects/ are the truth.</source>
@@ -4376,12 +5872,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>传感器位姿 x,y,z,roll,pitch,yaw（米、度）。</translation>
     </message>
     <message>
-        <source>Write one CSV row per frame to F ('-' = standard output).</source>
-        <translation>每帧一行 CSV，写入 F（'-' = 标准输出）。</translation>
+        <source>Write one CSV row per frame to F (&apos;-&apos; = standard output).</source>
+        <translation>每帧一行 CSV，写入 F（&apos;-&apos; = 标准输出）。</translation>
     </message>
     <message>
-        <source>Write a Markdown report to F ('-' = standard output).</source>
-        <translation>将 Markdown 报告写入 F（'-' = 标准输出）。</translation>
+        <source>Write a Markdown report to F (&apos;-&apos; = standard output).</source>
+        <translation>将 Markdown 报告写入 F（&apos;-&apos; = 标准输出）。</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
@@ -4390,14 +5886,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>%1: not a labeled dataset root (it has no labels/ or objects/ directory)</source>
         <translation>%1：不是已标注的数据集根目录（没有 labels/ 或 objects/ 目录）</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation>%1：第 %2 帧没有标签（labels/%3.label 或 objects/%3.yaml）</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation>%1：第 %2 帧没有标签；请指定 --labels DIR（已标注的数据集根目录）</translation>
     </message>
     <message>
         <source>%1 on %2: %3 frames</source>
@@ -4464,8 +5952,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>render：此构建没有离屏渲染器（配置时使用了 LB_BUILD_RENDER=OFF）</translation>
     </message>
     <message>
-        <source>--size: '%1' must be WxH with 16..8192 pixels per side, e.g. 1280x960</source>
-        <translation>--size：'%1' 必须为 WxH，每边 16..8192 像素，例如 1280x960</translation>
+        <source>--size: &apos;%1&apos; must be WxH with 16..8192 pixels per side, e.g. 1280x960</source>
+        <translation>--size：&apos;%1&apos; 必须为 WxH，每边 16..8192 像素，例如 1280x960</translation>
     </message>
     <message>
         <source>%1: no frame %2 arrived within 10 s</source>
@@ -4520,12 +6008,12 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>render：--out 必须指定 .png 文件</translation>
     </message>
     <message>
-        <source>--view: '%1' must be top, front, side or iso</source>
-        <translation>--view：'%1' 必须是 top、front、side 或 iso</translation>
+        <source>--view: &apos;%1&apos; must be top, front, side or iso</source>
+        <translation>--view：&apos;%1&apos; 必须是 top、front、side 或 iso</translation>
     </message>
     <message>
-        <source>--color: '%1' must be class, intensity, height, ring, prediction or errors</source>
-        <translation>--color：'%1' 必须是 class、intensity、height、ring、prediction 或 errors</translation>
+        <source>--color: &apos;%1&apos; must be class, intensity, height, ring, prediction or errors</source>
+        <translation>--color：&apos;%1&apos; 必须是 class、intensity、height、ring、prediction 或 errors</translation>
     </message>
     <message>
         <source>render: --set and --preset need --algo ALGO</source>
@@ -4548,8 +6036,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>%1：不是数据集根目录（没有 labels/ 或 objects/）</translation>
     </message>
     <message>
-        <source>--stage: '%1' is not a stage of %2</source>
-        <translation>--stage：'%1' 不是 %2 的阶段</translation>
+        <source>--stage: &apos;%1&apos; is not a stage of %2</source>
+        <translation>--stage：&apos;%1&apos; 不是 %2 的阶段</translation>
     </message>
     <message>
         <source>wrote %1 (%2x%3, %4 points, colour %5)</source>
@@ -4600,16 +6088,8 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>输出数据集根目录（必须尚不存在）。</translation>
     </message>
     <message>
-        <source>Frame format: pcd (default), las, bin, csv, ply or pcap (Velodyne sensors).</source>
-        <translation>帧格式：pcd（默认）、las、bin、csv、ply 或 pcap（Velodyne 传感器）。</translation>
-    </message>
-    <message>
-        <source>Random seed (default 0 or the scene's seed= option).</source>
+        <source>Random seed (default 0 or the scene&apos;s seed= option).</source>
         <translation>随机种子（默认 0 或场景的 seed= 选项）。</translation>
-    </message>
-    <message>
-        <source>Sensor: vlp16, vlp16_hires, hdl32e, vlp32c, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation>传感器：vlp16、vlp16_hires、hdl32e、vlp32c、hokuyo_urg04lx、mems_40x30 或传感器 .yaml 文件。</translation>
     </message>
     <message>
         <source>simulate: --scene NAME|FILE is required</source>
@@ -4624,11 +6104,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>simulate：必须指定 --frames N</translation>
     </message>
     <message>
-        <source>simulate: --format must be pcd, las, bin, csv, ply or pcap</source>
-        <translation>simulate：--format 必须是 pcd、las、bin、csv、ply 或 pcap</translation>
-    </message>
-    <message>
-        <source>simulate: warning: KITTI .bin stores float coordinates; this scene's world origin costs them their precision (use las or pcd)</source>
+        <source>simulate: warning: KITTI .bin stores float coordinates; this scene&apos;s world origin costs them their precision (use las or pcd)</source>
         <translation>simulate：警告：KITTI .bin 以浮点数存储坐标；此场景的世界原点会使坐标损失精度（请使用 las 或 pcd）</translation>
     </message>
     <message>
@@ -4671,6 +6147,318 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <source>%1: no frames: all %2 datagrams came from other senders and were rejected by --sensor-address</source>
         <translation>%1：没有帧：全部 %2 个数据报来自其他发送方，已被 --sensor-address 拒绝</translation>
     </message>
+    <message>
+        <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: --shard needs a recording or simulated source, not a live stream</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--messages must be points or packets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>convert: --messages applies to --format mcap only</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score every class (default: only the classes the plugin declares it predicts).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output directory for the merged result (must not exist yet).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: --out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: already exists; merge writes a new directory</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is a sweep part, but this build has no sweep support</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merged %1 %2 parts -&gt; %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>record: --format must be pcap or mcap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no data packets were received</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ETA %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>best: %1  objective %2  mean %3 ms per frame</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>combination</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>parameters</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>train</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train vs validation (%1):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>written: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Use the first N frames of each source.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Score the best combinations on these held-out sources (all up to the next option).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How many of the best combinations to validate (default 5).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run only the I-th of N disjoint parts of the combinations.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Worker threads (default: all cores).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output directory.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Print a JSON summary on standard output.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: --out DIR is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>sweep: plots skipped (this build has no offscreen renderer)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: malformed frame evaluation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a frame evaluation has no frame index</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: timing state lacks &apos;%2&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a JSON object (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/part.json: its frame range is not that of shard %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard %1 is given twice (%2 and %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: a timing stage has no id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: stage point counts must be [stage, points] pairs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the part was made by %2 %3 but this installation has version %4</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>lb::cli::commands</name>
@@ -4707,8 +6495,20 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>将实时 Velodyne 数据包录制到 pcap 文件。</translation>
     </message>
     <message>
-        <source>Send a capture's packets at their recorded pace.</source>
+        <source>Send a capture&apos;s packets at their recorded pace.</source>
         <translation>按录制时的节奏发送捕获文件中的数据包。</translation>
+    </message>
+    <message>
+        <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -4813,10 +6613,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>错误（TP / FP / FN）</translation>
     </message>
     <message>
-        <source>Class</source>
-        <translation>类别</translation>
-    </message>
-    <message>
         <source>Class (no labels)</source>
         <translation>类别（无标签）</translation>
     </message>
@@ -4833,10 +6629,6 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
         <translation>线束</translation>
     </message>
     <message>
-        <source>Errors</source>
-        <translation>错误</translation>
-    </message>
-    <message>
         <source>Errors (no labels)</source>
         <translation>错误（无标签）</translation>
     </message>
@@ -4847,6 +6639,22 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <message>
         <source>ignored</source>
         <translation>已忽略</translation>
+    </message>
+    <message>
+        <source>Labels: class (ground truth)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Labels: class (from the file)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Algorithm output: predicted class</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Errors: algorithm output vs labels</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -81,8 +81,8 @@ class SweepProgressLine {
     const int64_t ran = p.done - resumed_;
     std::string eta;
     if (ran > 0 && p.total > p.done)
-      eta =
-          ", " + toStd(tr("ETA %1").arg(q(formatSeconds(elapsed / double(ran) * double(p.total - p.done)))));
+      eta = ", " + toStd(QCoreApplication::translate("lb::cli", "ETA %1")
+                             .arg(q(formatSeconds(elapsed / double(ran) * double(p.total - p.done)))));
     std::fprintf(stderr, "\r\033[Ksweep: %lld/%lld%s", static_cast<long long>(p.done),
                  static_cast<long long>(p.total), eta.c_str());
     std::fflush(stderr);

@@ -18,15 +18,13 @@ namespace {
 
 constexpr float kNoReturn = 0.01f;  // metres: a point this close to the sensor is a no-return (Ouster zero)
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("lb::GroundPlaneRansac", text);
-}
-
 class PlaneRansac : public Algorithm {
  public:
   Result run(const Frame& frame, const ParameterValues& params, RunContext& ctx) override {
     if (!allFinite(frame))
-      return emptyResult(frame, tr("frame has NaN or infinite coordinates").toStdString());
+      return emptyResult(
+          frame, QCoreApplication::translate("lb::GroundPlaneRansac", "frame has NaN or infinite coordinates")
+                     .toStdString());
     std::vector<uint32_t> candidates;
     std::optional<AdaptiveRansacResult> fit;
     {
@@ -37,8 +35,10 @@ class PlaneRansac : public Algorithm {
             kNoReturn * kNoReturn)
           candidates.push_back(static_cast<uint32_t>(i));
       if (candidates.size() < 3)
-        return emptyResult(frame,
-                           tr("fewer than 3 points with a return: no plane can be fitted").toStdString());
+        return emptyResult(
+            frame, QCoreApplication::translate("lb::GroundPlaneRansac",
+                                               "fewer than 3 points with a return: no plane can be fitted")
+                       .toStdString());
       AdaptiveRansacOptions o;
       o.threshold = params.getDouble("distance_threshold");
       o.maxIterations = static_cast<int>(params.getInt("max_iterations"));
@@ -55,9 +55,11 @@ class PlaneRansac : public Algorithm {
       fit = adaptiveRansacPlane(frame, candidates, o);
     }
     if (!fit)
-      return emptyResult(
-          frame,
-          tr("no ground plane: every sample was collinear or outside the axis constraint").toStdString());
+      return emptyResult(frame,
+                         QCoreApplication::translate(
+                             "lb::GroundPlaneRansac",
+                             "no ground plane: every sample was collinear or outside the axis constraint")
+                             .toStdString());
     Result r;
     std::vector<uint16_t> cls(frame.size(), kUnlabeled);
     {

@@ -7,10 +7,6 @@
 namespace lb::bag {
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("lb::Bag", text);
-}
-
 template <typename T>
 T fromBytes(const uint8_t* p, bool bigEndian) {
   T v;
@@ -29,12 +25,16 @@ T fromBytes(const uint8_t* p, bool bigEndian) {
 CdrReader::CdrReader(std::span<const uint8_t> message) {
   if (message.size() < 4)
     throw CdrError(
-        tr("CDR message of %1 bytes has no encapsulation header").arg(message.size()).toStdString());
+        QCoreApplication::translate("lb::Bag", "CDR message of %1 bytes has no encapsulation header")
+            .arg(message.size())
+            .toStdString());
   if (message[0] != 0 || message[1] > 1) {
-    throw CdrError(tr("unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)")
-                       .arg(message[0], 2, 16, QLatin1Char('0'))
-                       .arg(message[1], 2, 16, QLatin1Char('0'))
-                       .toStdString());
+    throw CdrError(
+        QCoreApplication::translate(
+            "lb::Bag", "unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)")
+            .arg(message[0], 2, 16, QLatin1Char('0'))
+            .arg(message[1], 2, 16, QLatin1Char('0'))
+            .toStdString());
   }
   bigEndian_ = message[1] == 0;
   body_ = message.subspan(4);
@@ -42,7 +42,8 @@ CdrReader::CdrReader(std::span<const uint8_t> message) {
 
 const uint8_t* CdrReader::take(size_t n, const char* what) {
   if (n > remaining()) {
-    throw CdrError(tr("CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message")
+    throw CdrError(QCoreApplication::translate(
+                       "lb::Bag", "CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message")
                        .arg(QLatin1String(what))
                        .arg(n)
                        .arg(pos_ + 4)
@@ -96,7 +97,8 @@ uint32_t CdrReader::sequenceLength(size_t minElementBytes) {
   const size_t at = pos_ + 4;
   const uint32_t count = u32();
   if (minElementBytes > 0 && count > remaining() / minElementBytes) {
-    throw CdrError(tr("CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain")
+    throw CdrError(QCoreApplication::translate(
+                       "lb::Bag", "CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain")
                        .arg(count)
                        .arg(at)
                        .arg(static_cast<qulonglong>(count) * minElementBytes)

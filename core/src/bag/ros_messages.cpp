@@ -12,10 +12,6 @@
 namespace lb::bag {
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("lb::Bag", text);
-}
-
 RosHeader readHeader(CdrReader& r) {
   RosHeader h;
   h.stamp.sec = r.i32();
@@ -119,14 +115,16 @@ PointCloud2Message parsePointCloud2(std::span<const uint8_t> message) {
 
   const uint64_t points = uint64_t(c.height) * c.width;
   if (uint64_t(c.rowStep) * c.height > c.data.size()) {
-    throw CdrError(tr("PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3")
+    throw CdrError(QCoreApplication::translate(
+                       "lb::Bag", "PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3")
                        .arg(c.data.size())
                        .arg(c.rowStep)
                        .arg(c.height)
                        .toStdString());
   }
   if (points > 0 && uint64_t(c.pointStep) * c.width > c.rowStep) {
-    throw CdrError(tr("PointCloud2 row_step %1 is less than width × point_step = %2 × %3")
+    throw CdrError(QCoreApplication::translate(
+                       "lb::Bag", "PointCloud2 row_step %1 is less than width × point_step = %2 × %3")
                        .arg(c.rowStep)
                        .arg(c.width)
                        .arg(c.pointStep)
@@ -135,13 +133,14 @@ PointCloud2Message parsePointCloud2(std::span<const uint8_t> message) {
   for (const PointField& f : c.fields) {
     const size_t size = pointFieldSize(f.datatype);
     if (size == 0) {
-      throw CdrError(tr("PointCloud2 field '%1' has unknown datatype %2")
+      throw CdrError(QCoreApplication::translate("lb::Bag", "PointCloud2 field '%1' has unknown datatype %2")
                          .arg(QString::fromStdString(f.name))
                          .arg(f.datatype)
                          .toStdString());
     }
     if (uint64_t(f.offset) + uint64_t(size) * std::max<uint32_t>(f.count, 1) > c.pointStep) {
-      throw CdrError(tr("PointCloud2 field '%1' (offset %2) does not fit in point_step %3")
+      throw CdrError(QCoreApplication::translate(
+                         "lb::Bag", "PointCloud2 field '%1' (offset %2) does not fit in point_step %3")
                          .arg(QString::fromStdString(f.name))
                          .arg(f.offset)
                          .arg(c.pointStep)
@@ -179,7 +178,9 @@ Frame pointCloud2ToFrame(const PointCloud2Message& c, int64_t& nonFinite) {
   const PointField* fx = findField(c.fields, {"x"});
   const PointField* fy = findField(c.fields, {"y"});
   const PointField* fz = findField(c.fields, {"z"});
-  if (!fx || !fy || !fz) throw CdrError(tr("PointCloud2 has no x, y and z fields").toStdString());
+  if (!fx || !fy || !fz)
+    throw CdrError(
+        QCoreApplication::translate("lb::Bag", "PointCloud2 has no x, y and z fields").toStdString());
   const PointField* fi = findField(c.fields, {"intensity", "reflectivity", "i"});
   const PointField* fr = findField(c.fields, {"ring", "channel", "laser_id"});
   const PointField* ft = findField(c.fields, {"time", "t", "time_stamp", "timestamp", "offset_time"});

@@ -16,8 +16,8 @@ using namespace io::h5;
 QString q(const std::string& s) {
   return QString::fromStdString(s);
 }
-std::string tr(const char* text) {
-  return QCoreApplication::translate("lb::Hdf5", text).toStdString();
+std::string toStd(const QString& s) {
+  return s.toStdString();
 }
 
 // A frame may not claim more points than this (a corrupt or hostile header must not allocate terabytes).
@@ -83,7 +83,8 @@ std::vector<Object> readObjects(hid_t group) {
   std::vector<Object> out;
   if (H5Lexists(group, "objects", H5P_DEFAULT) <= 0) return out;
   Id set = datasetId(H5Dopen2(group, "objects", H5P_DEFAULT));
-  if (!set.valid()) throw std::runtime_error(tr("'objects' is not a dataset"));
+  if (!set.valid())
+    throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "'objects' is not a dataset")));
   Id type = typeId(H5Dget_type(set.get()));
   Id expected = objectType(true);
   bool ok = H5Tget_class(type.get()) == H5T_COMPOUND;
@@ -101,19 +102,22 @@ std::vector<Object> readObjects(hid_t group) {
          (H5Tget_class(want.get()) != H5T_ARRAY && sameNumericType(got.get(), want.get()));
   }
   if (!ok)
-    throw std::runtime_error(tr(
+    throw std::runtime_error(toStd(QCoreApplication::translate(
+        "lb::Hdf5",
         "dataset 'objects' must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], "
-        "yaw f64, score f64}"));
+        "yaw f64, score f64}")));
   Id space = spaceId(H5Dget_space(set.get()));
   hsize_t m = 0;
   if (H5Sget_simple_extent_ndims(space.get()) != 1)
-    throw std::runtime_error(tr("dataset 'objects' must be one-dimensional"));
+    throw std::runtime_error(
+        toStd(QCoreApplication::translate("lb::Hdf5", "dataset 'objects' must be one-dimensional")));
   H5Sget_simple_extent_dims(space.get(), &m, nullptr);
-  if (m > 10000000) throw std::runtime_error(tr("dataset 'objects' is too long"));
+  if (m > 10000000)
+    throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "dataset 'objects' is too long")));
   std::vector<ObjectRecord> records(static_cast<size_t>(m));
   Id mem = objectType(false);
   if (m > 0 && H5Dread(set.get(), mem.get(), H5S_ALL, H5S_ALL, transferProperties(), records.data()) < 0)
-    throw std::runtime_error(tr("cannot read dataset 'objects'"));
+    throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "cannot read dataset 'objects'")));
   for (const ObjectRecord& r : records) {
     Object o;
     o.id = r.id;
@@ -185,15 +189,19 @@ void Hdf5Source::Impl::readMetadata() {
     s.elevationsDeg = readDoubleAttribute(root, "sensor_elevations").value_or(std::vector<double>{});
     meta.sensor = s;
   }
-  if (H5Lexists(root, "frames", H5P_DEFAULT) <= 0) throw std::runtime_error(tr("missing group /frames"));
+  if (H5Lexists(root, "frames", H5P_DEFAULT) <= 0)
+    throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "missing group /frames")));
   Id frames = groupId(H5Gopen2(root, "frames", H5P_DEFAULT));
-  if (!frames.valid()) throw std::runtime_error(tr("/frames is not a group"));
+  if (!frames.valid())
+    throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "/frames is not a group")));
   H5G_info_t info{};
-  if (H5Gget_info(frames.get(), &info) < 0) throw std::runtime_error(tr("cannot list /frames"));
+  if (H5Gget_info(frames.get(), &info) < 0)
+    throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "cannot list /frames")));
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     const ssize_t len =
         H5Lget_name_by_idx(frames.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-    if (len <= 0 || len > 4096) throw std::runtime_error(tr("cannot list /frames"));
+    if (len <= 0 || len > 4096)
+      throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "cannot list /frames")));
     std::string name(static_cast<size_t>(len), '\0');
     H5Lget_name_by_idx(frames.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1,
                        H5P_DEFAULT);
@@ -208,10 +216,12 @@ Frame Hdf5Source::Impl::readGroup(size_t i) {
   std::optional<FrameLabels> labels;
   try {
     Id g = groupId(H5Gopen2(file.get(), group.c_str(), H5P_DEFAULT));
-    if (!g.valid()) throw std::runtime_error(tr("not a group"));
+    if (!g.valid()) throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "not a group")));
     const hid_t id = g.get();
     if (const auto origin = readDoubleAttribute(id, "origin")) {
-      if (origin->size() != 3) throw std::runtime_error(tr("attribute 'origin' must be [x, y, z]"));
+      if (origin->size() != 3)
+        throw std::runtime_error(
+            toStd(QCoreApplication::translate("lb::Hdf5", "attribute 'origin' must be [x, y, z]")));
       f.origin = {(*origin)[0], (*origin)[1], (*origin)[2]};
     }
     f.timestamp = readDoubleAttribute(id, "timestamp").value_or(std::vector<double>{0}).at(0);
@@ -266,7 +276,7 @@ std::optional<Pose> Hdf5Source::Impl::readPose(size_t i) {
   const std::string group = "/frames/" + groups[i];
   try {
     Id g = groupId(H5Gopen2(file.get(), group.c_str(), H5P_DEFAULT));
-    if (!g.valid()) throw std::runtime_error(tr("not a group"));
+    if (!g.valid()) throw std::runtime_error(toStd(QCoreApplication::translate("lb::Hdf5", "not a group")));
     if (const auto p = readDoubleAttribute(g.get(), "pose")) return poseOf(*p, "pose");
   } catch (const std::runtime_error& e) {
     fail(group, e.what());
@@ -276,7 +286,7 @@ std::optional<Pose> Hdf5Source::Impl::readPose(size_t i) {
 
 Hdf5Source::Hdf5Source(const std::string& path, const SourceOptions&) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
-  if (!isHdf5File(path)) impl_->fail("", tr("not an HDF5 file"));
+  if (!isHdf5File(path)) impl_->fail("", toStd(QCoreApplication::translate("lb::Hdf5", "not an HDF5 file")));
   auto guard = lock();
   impl_->file = fileId(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (!impl_->file.valid())
