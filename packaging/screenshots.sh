@@ -1,5 +1,5 @@
 #!/bin/sh
-# Regenerates the README's GUI screenshots (docs/screenshots/*.png) from a real workbench under Xvfb:
+# Regenerates the README's GUI screenshots (resources/screenshots/*.png) from a real workbench under Xvfb:
 #   packaging/screenshots.sh [BUILD_DIR]   (default: build; needs the lb_screenshots target built)
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -10,4 +10,4 @@ if [ ! -x "$tool" ]; then
   exit 1
 fi
 unset WAYLAND_DISPLAY
-exec xvfb-run -a -s "-screen 0 1920x1080x24" "$tool" "$here/docs/screenshots"
+exec xvfb-run -a -s "-screen 0 1920x1080x24" "$tool" "$here/resources/screenshots"
