@@ -44,13 +44,13 @@
     </message>
     <message>
         <source>Reset to Defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Standardwerte zurücksetzen</translation>
     </message>
     <message numerus="yes">
         <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Parameter weicht von den Standardwerten des Plugins ab (markiert mit ●)</numerusform>
+            <numerusform>%n Parameter weichen von den Standardwerten des Plugins ab (markiert mit ●)</numerusform>
         </translation>
     </message>
 </context>
@@ -100,207 +100,207 @@
     <name>lb::Bag</name>
     <message>
         <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: weder eine rosbag2-sqlite3-Datei noch eine MCAP-Datei</translation>
     </message>
     <message>
         <source>%1: mixes sqlite3 and MCAP files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mischt sqlite3- und MCAP-Dateien</translation>
     </message>
     <message>
         <source>%1: no rosbag2_bagfile_information</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine rosbag2_bagfile_information</translation>
     </message>
     <message>
         <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: komprimierte rosbag2-Bags (%2) werden nicht unterstützt; zuerst mit &apos;ros2 bag convert&apos; dekomprimieren</translation>
     </message>
     <message>
         <source>%1: lists no bag files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: listet keine Bag-Dateien auf</translation>
     </message>
     <message>
         <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Bag-Datei %2 fehlt (in metadata.yaml aufgeführt)</translation>
     </message>
     <message>
         <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine metadata.yaml-, .db3- oder .mcap-Datei in diesem Ordner</translation>
     </message>
     <message>
         <source>%1: interpolation must be sequence or driver</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: interpolation muss sequence oder driver sein</translation>
     </message>
     <message>
         <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unbekannter Schlüssel &apos;%2&apos; (erwartet: topic, model, return, calibration, interpolation)</translation>
     </message>
     <message>
         <source>%1: no topic %2 (topics: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein Topic %2 (Topics: %3)</translation>
     </message>
     <message>
         <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2 hat den Typ %3, der nicht unterstützt wird (%4, %5 oder %6)</translation>
     </message>
     <message>
         <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein Punktwolken- oder Velodyne-Paket-Topic (Topics: %2)</translation>
     </message>
     <message>
         <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mehrere lesbare Topics, eines mit bag:PATH?topic=NAME wählen: %2</translation>
     </message>
     <message>
         <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2 ist als &apos;%3&apos; serialisiert; nur cdr wird unterstützt</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2, Nachricht %3: %4</translation>
     </message>
     <message>
         <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2 hat keine Paket- oder Header-Zeitstempel; als Frame-Zeiten dienen die Empfangszeiten des Bags</translation>
     </message>
     <message>
         <source>%1: topic %2: frame %3 could not be decoded again</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2: Frame %3 konnte nicht erneut dekodiert werden</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2, Nachricht %3 hat keinen Header-Zeitstempel; die Empfangszeit des Bags wird verwendet</translation>
     </message>
     <message>
         <source>%1: topic %2 has %3 frames; there is no frame %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Topic %2 hat %3 Frames; es gibt keinen Frame %4</translation>
     </message>
     <message>
         <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine Velodyne-Datenpakete (UDP-Port 2368, 1206 Bytes)</translation>
     </message>
     <message>
         <source>CDR message of %1 bytes has no encapsulation header</source>
-        <translation type="unfinished"></translation>
+        <translation>CDR-Nachricht mit %1 Bytes hat keinen Encapsulation-Header</translation>
     </message>
     <message>
         <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht unterstützte CDR-Encapsulation %1 %2 (nur XCDR1 Little/Big Endian: 00 01 / 00 00)</translation>
     </message>
     <message>
         <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
-        <translation type="unfinished"></translation>
+        <translation>CDR-%1 mit %2 Bytes an Offset %3 reicht über das Ende der %4-Byte-Nachricht hinaus</translation>
     </message>
     <message>
         <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
-        <translation type="unfinished"></translation>
+        <translation>CDR-Sequenzlänge %1 an Offset %2 benötigt mindestens %3 Bytes, es verbleiben aber %4</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished">%1: %2</translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>implausible uncompressed size %1</source>
-        <translation type="unfinished"></translation>
+        <translation>unplausible unkomprimierte Größe %1</translation>
     </message>
     <message>
         <source>uncompressed chunk of %1 bytes claims %2</source>
-        <translation type="unfinished"></translation>
+        <translation>unkomprimierter Chunk mit %1 Bytes gibt %2 an</translation>
     </message>
     <message>
         <source>corrupt zstd chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>beschädigter zstd-Chunk (%1)</translation>
     </message>
     <message>
         <source>zstd chunk inflates to %1 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>zstd-Chunk entpackt zu %1 Bytes, nicht zu %2</translation>
     </message>
     <message>
         <source>corrupt lz4 chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>beschädigter lz4-Chunk (%1)</translation>
     </message>
     <message>
         <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
-        <translation type="unfinished"></translation>
+        <translation>lz4-Chunk entpackt zu %1 Bytes, nicht zu %2 (abgeschnitten?)</translation>
     </message>
     <message>
         <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht unterstützte Chunk-Komprimierung &apos;%1&apos; (none, zstd oder lz4)</translation>
     </message>
     <message>
         <source>zstd compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>zstd-Komprimierung fehlgeschlagen (%1)</translation>
     </message>
     <message>
         <source>lz4 compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>lz4-Komprimierung fehlgeschlagen (%1)</translation>
     </message>
     <message>
         <source>%1: field of %2 bytes runs past the record&apos;s end</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Feld mit %2 Bytes reicht über das Ende des Records hinaus</translation>
     </message>
     <message>
         <source>%1: corrupt MCAP at offset %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: beschädigte MCAP-Datei an Offset %2: %3</translation>
     </message>
     <message>
         <source>%1: message on unknown channel %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Nachricht auf unbekanntem Kanal %2</translation>
     </message>
     <message>
         <source>%1: cannot open</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Öffnen nicht möglich</translation>
     </message>
     <message>
         <source>%1: write failed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Schreiben fehlgeschlagen</translation>
     </message>
     <message>
         <source>%1: cannot create</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Erstellen nicht möglich</translation>
     </message>
     <message>
         <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ein VelodyneScan-Paket muss 1206 Bytes haben, nicht %2</translation>
     </message>
     <message>
         <source>%1: cannot rename into place (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Umbenennen an den Zielort nicht möglich (%2)</translation>
     </message>
     <message>
         <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2-Daten haben %1 Bytes, weniger als row_step × height = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2-row_step %1 ist kleiner als width × point_step = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2-Feld &apos;%1&apos; hat den unbekannten Datentyp %2</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2-Feld &apos;%1&apos; (Offset %2) passt nicht in point_step %3</translation>
     </message>
     <message>
         <source>PointCloud2 has no x, y and z fields</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 hat keine x-, y- und z-Felder</translation>
     </message>
     <message>
         <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine lesbare rosbag2-sqlite3-Datei (%2)</translation>
     </message>
     <message>
         <source>%1: no such bag file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Bag-Datei nicht vorhanden</translation>
     </message>
     <message>
         <source>%1: message row %2 has disappeared</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Nachrichtenzeile %2 ist verschwunden</translation>
     </message>
     <message>
         <source>%1: cannot open as sqlite3 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht als sqlite3 geöffnet werden (%2)</translation>
     </message>
 </context>
 <context>
@@ -346,14 +346,14 @@
     <name>lb::Capabilities</name>
     <message>
         <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Frame %2 hat kein Ring-Feld, und seine Punkte stammen nicht von einem rotierenden Sensor im Ursprung (%3): %4 benötigt Ringe je Laser</translation>
     </message>
 </context>
 <context>
     <name>lb::ChartView</name>
     <message>
         <source>Open in Window</source>
-        <translation type="unfinished"></translation>
+        <translation>In Fenster öffnen</translation>
     </message>
 </context>
 <context>
@@ -548,15 +548,15 @@
     </message>
     <message>
         <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation type="unfinished">%1: Frame %2 hat keine Labels (labels/%3.label oder objects/%3.yaml)</translation>
+        <translation>%1: Frame %2 hat keine Labels (labels/%3.label oder objects/%3.yaml)</translation>
     </message>
     <message>
         <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation type="unfinished">%1: Frame %2 hat keine Labels; --labels DIR angeben (ein gelabeltes Datensatz-Wurzelverzeichnis)</translation>
+        <translation>%1: Frame %2 hat keine Labels; --labels DIR angeben (ein gelabeltes Datensatz-Wurzelverzeichnis)</translation>
     </message>
     <message>
         <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: sagt die Klasse &apos;%2&apos; vorher, die in der Klassentabelle fehlt</translation>
     </message>
 </context>
 <context>
@@ -711,15 +711,15 @@
     </message>
     <message>
         <source>(the classes the plugin predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>(die Klassen, die das Plugin vorhersagt)</translation>
     </message>
     <message>
         <source>Classes scored</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertete Klassen</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished">Diagramme</translation>
+        <translation>Diagramme</translation>
     </message>
 </context>
 <context>
@@ -745,7 +745,7 @@
     </message>
     <message>
         <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine Datei, die LidarBench öffnen kann (Punktwolken: pcd, ply, las, csv/xyz/txt, KITTI bin; Aufzeichnungen: pcap; ROS 2-Bags: db3, mcap oder ihr Ordner; Datensatzordner; Sitzungsdateien)</translation>
     </message>
 </context>
 <context>
@@ -796,7 +796,7 @@
     </message>
     <message>
         <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Format &apos;%1&apos; (erwartet: pcd, ply, las, bin, csv, pcap oder hdf5)</translation>
     </message>
 </context>
 <context>
@@ -830,11 +830,11 @@
     </message>
     <message>
         <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Punkt hat Ring %1: das Skalarprodukt-Verfahren verarbeitet höchstens %2 Ringe</translation>
     </message>
     <message>
         <source>no point of the frame has a ring number</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Punkt des Frames hat eine Ringnummer</translation>
     </message>
 </context>
 <context>
@@ -856,165 +856,165 @@
     <name>lb::GroundPlaneRansac</name>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">Frame hat NaN- oder unendliche Koordinaten</translation>
+        <translation>Frame hat NaN- oder unendliche Koordinaten</translation>
     </message>
     <message>
         <source>fewer than 3 points with a return: no plane can be fitted</source>
-        <translation type="unfinished"></translation>
+        <translation>weniger als 3 Punkte mit Echo: keine Ebene kann angepasst werden</translation>
     </message>
     <message>
         <source>no ground plane: every sample was collinear or outside the axis constraint</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Bodenebene: jede Stichprobe war kollinear oder verletzte die Achsenbedingung</translation>
     </message>
 </context>
 <context>
     <name>lb::GroundZones</name>
     <message>
         <source>empty frame</source>
-        <translation type="unfinished">leerer Frame</translation>
+        <translation>leerer Frame</translation>
     </message>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">Frame hat NaN- oder unendliche Koordinaten</translation>
+        <translation>Frame hat NaN- oder unendliche Koordinaten</translation>
     </message>
     <message>
         <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
-        <translation type="unfinished"></translation>
+        <translation>ground.zones: die Zonen benötigen min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</translation>
     </message>
     <message>
         <source>no point lies between min_range and max_range of the sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Punkt liegt zwischen min_range und max_range des Sensors</translation>
     </message>
 </context>
 <context>
     <name>lb::Hdf5</name>
     <message>
         <source>missing dataset &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;%1&apos; fehlt</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a dataset (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist kein Datensatz (%2)</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be %2, not %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;%1&apos; muss %2 sein, nicht %3</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;%1&apos; muss eindimensional sein</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;%1&apos; gibt %2 Werte an (höchstens %3)</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;%1&apos; hat %2 Werte für %3 Punkte</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;%1&apos; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;%1&apos; kann nicht gelesen werden (%2)</translation>
     </message>
     <message>
         <source>&apos;objects&apos; is not a dataset</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;objects&apos; ist kein Datensatz</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;objects&apos; muss ein Compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64} sein</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;objects&apos; muss eindimensional sein</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;objects&apos; ist zu lang</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;objects&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;objects&apos; kann nicht gelesen werden</translation>
     </message>
     <message>
         <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut &apos;%1&apos; muss [x, y, z, roll, pitch, yaw] sein</translation>
     </message>
     <message>
         <source>%1: group %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Gruppe %2: %3</translation>
     </message>
     <message>
         <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut &apos;format&apos; ist &apos;%1&apos;, nicht lidarbench-hdf5</translation>
     </message>
     <message>
         <source>format_version %1 is not supported (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>format_version %1 wird nicht unterstützt (1)</translation>
     </message>
     <message>
         <source>missing group /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppe /frames fehlt</translation>
     </message>
     <message>
         <source>/frames is not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>/frames ist keine Gruppe</translation>
     </message>
     <message>
         <source>cannot list /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>/frames kann nicht aufgelistet werden</translation>
     </message>
     <message>
         <source>not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Gruppe</translation>
     </message>
     <message>
         <source>attribute &apos;origin&apos; must be [x, y, z]</source>
-        <translation type="unfinished"></translation>
+        <translation>Attribut &apos;origin&apos; muss [x, y, z] sein</translation>
     </message>
     <message>
         <source>not an HDF5 file</source>
-        <translation type="unfinished"></translation>
+        <translation>keine HDF5-Datei</translation>
     </message>
     <message>
         <source>cannot open as HDF5 (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht als HDF5 geöffnet werden (%1)</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
-        <translation type="unfinished">%1: Frame %2 existiert nicht (%3 Frames)</translation>
+        <translation>%1: Frame %2 existiert nicht (%3 Frames)</translation>
     </message>
     <message>
         <source>%1: the deflate level must be 0–9</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Deflate-Stufe muss 0–9 sein</translation>
     </message>
     <message>
         <source>this HDF5 library has no deflate filter</source>
-        <translation type="unfinished"></translation>
+        <translation>diese HDF5-Bibliothek hat keinen Deflate-Filter</translation>
     </message>
     <message>
         <source>cannot create the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei kann nicht erstellt werden (%1)</translation>
     </message>
     <message>
         <source>cannot create group /frames (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Gruppe /frames kann nicht erstellt werden (%1)</translation>
     </message>
     <message>
         <source>%1: group %2: %3 labels for %4 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Gruppe %2: %3 Labels für %4 Punkte</translation>
     </message>
     <message>
         <source>cannot create the group (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Gruppe kann nicht erstellt werden (%1)</translation>
     </message>
     <message>
         <source>cannot write dataset &apos;objects&apos; (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Datensatz &apos;objects&apos; kann nicht geschrieben werden (%1)</translation>
     </message>
     <message>
         <source>cannot write the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei kann nicht geschrieben werden (%1)</translation>
     </message>
 </context>
 <context>
@@ -1080,7 +1080,7 @@
     </message>
     <message>
         <source>%1: read error after %2 of %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Lesefehler nach %2 von %3 Punkten</translation>
     </message>
 </context>
 <context>
@@ -1352,11 +1352,11 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Playback paused while labeling</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiedergabe während des Labelns angehalten</translation>
     </message>
     <message>
         <source>%1 (%2 % of the frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2 % des Frames)</translation>
     </message>
 </context>
 <context>
@@ -1446,39 +1446,39 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message numerus="yes">
         <source>Erase %Ln point(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Label von %Ln Punkt löschen</numerusform>
+            <numerusform>Labels von %Ln Punkten löschen</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Label %Ln point(s) as %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%Ln Punkt als %1 labeln</numerusform>
+            <numerusform>%Ln Punkte als %1 labeln</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Change %Ln point label(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%Ln Punktlabel ändern</numerusform>
+            <numerusform>%Ln Punktlabels ändern</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Create %1 object %2 (%Ln point(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1-Objekt %2 erstellen (%Ln Punkt)</numerusform>
+            <numerusform>%1-Objekt %2 erstellen (%Ln Punkte)</numerusform>
         </translation>
     </message>
     <message>
         <source>Delete %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1-Objekt %2 löschen</translation>
     </message>
     <message>
         <source>Edit %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1-Objekt %2 bearbeiten</translation>
     </message>
 </context>
 <context>
@@ -1979,30 +1979,30 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>&amp;Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Meldungen…</translation>
     </message>
     <message>
         <source>%1[*] – LidarBench</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] – LidarBench</translation>
     </message>
 </context>
 <context>
     <name>lb::MessagePanel</name>
     <message>
         <source>All Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Meldungen…</translation>
     </message>
     <message>
         <source>Dismiss</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausblenden</translation>
     </message>
     <message>
         <source>Messages</source>
-        <translation type="unfinished"></translation>
+        <translation>Meldungen</translation>
     </message>
     <message>
         <source>No messages in this session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Meldungen in dieser Sitzung.</translation>
     </message>
 </context>
 <context>
@@ -2659,294 +2659,294 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
-        <translation type="unfinished"></translation>
+        <translation>Obergrenze der gezogenen Hypothesen (kollineare Ziehungen eingeschlossen); der adaptive Abbruch endet meist weit früher (Skalar ransac_iterations).</translation>
     </message>
     <message>
         <source>Confidence</source>
-        <translation type="unfinished"></translation>
+        <translation>Konfidenz</translation>
     </message>
     <message>
         <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Stichprobenziehung endet, sobald die Wahrscheinlichkeit, mindestens eine Stichprobe nur aus Inliern gezogen zu haben, diesen Wert erreicht, für den bisher besten Inlier-Anteil: log(1 - confidence) / log(1 - w^3) Hypothesen.</translation>
     </message>
     <message>
         <source>Scoring points</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertungspunkte</translation>
     </message>
     <message>
         <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hypothesen werden anhand so vieler zufällig gezogener Punkte bewertet (0 = alle); die endgültigen Inlier und die Nachanpassung nach kleinsten Quadraten verwenden jeden Punkt. 20000 hält die Iterationen eines Frames mit 240k Punkten günstig; auf crane_yard ist das Ergebnis dasselbe wie bei Bewertung aller Punkte.</translation>
     </message>
     <message>
         <source>Sensor height</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensorhöhe</translation>
     </message>
     <message>
         <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhe des Sensors über dem Boden; 0 schätzt sie aus dem Frame (die Nivellierungsebene).</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished">Sensor</translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Level on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf der Bodenebene nivellieren</translation>
     </message>
     <message>
         <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Bodenausrichtung aus den tiefsten Punkten nahe dem Sensor schätzen und in diesem Koordinatensystem arbeiten, damit geneigte Sensoren (crane_yard tilt 20) waagerechte Zonen sehen.</translation>
     </message>
     <message>
         <source>Maximum tilt</source>
-        <translation type="unfinished"></translation>
+        <translation>Maximale Neigung</translation>
     </message>
     <message>
         <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einer stärker geneigten Nivellierungsebene wird misstraut; die Sensorkoordinaten werden unverändert verwendet.</translation>
     </message>
     <message>
         <source>Minimum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Minimale Entfernung</translation>
     </message>
     <message>
         <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Näher gelegene Punkte (und Punkte ohne Echo im Ursprung) bleiben ohne Label.</translation>
     </message>
     <message>
         <source>Zones</source>
-        <translation type="unfinished"></translation>
+        <translation>Zonen</translation>
     </message>
     <message>
         <source>Maximum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Maximale Entfernung</translation>
     </message>
     <message>
         <source>Outer radius of the last zone; farther points are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Außenradius der letzten Zone; weiter entfernte Punkte bleiben ohne Label.</translation>
     </message>
     <message>
         <source>Zone 1 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Beginn von Zone 1</translation>
     </message>
     <message>
         <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>Innenradius von Zone 1 (Zone 0 beginnt bei min_range).</translation>
     </message>
     <message>
         <source>Zone 2 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Beginn von Zone 2</translation>
     </message>
     <message>
         <source>Inner radius of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Innenradius von Zone 2.</translation>
     </message>
     <message>
         <source>Zone 3 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Beginn von Zone 3</translation>
     </message>
     <message>
         <source>Inner radius of zone 3 (it runs to max_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>Innenradius von Zone 3 (sie reicht bis max_range).</translation>
     </message>
     <message>
         <source>Rings in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe in Zone 0</translation>
     </message>
     <message>
         <source>Radial divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Radiale Unterteilungen von Zone 0.</translation>
     </message>
     <message>
         <source>Sectors in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektoren in Zone 0</translation>
     </message>
     <message>
         <source>Angular divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkelunterteilungen von Zone 0.</translation>
     </message>
     <message>
         <source>Rings in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe in Zone 1</translation>
     </message>
     <message>
         <source>Radial divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Radiale Unterteilungen von Zone 1.</translation>
     </message>
     <message>
         <source>Sectors in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektoren in Zone 1</translation>
     </message>
     <message>
         <source>Angular divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkelunterteilungen von Zone 1.</translation>
     </message>
     <message>
         <source>Rings in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe in Zone 2</translation>
     </message>
     <message>
         <source>Radial divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Radiale Unterteilungen von Zone 2.</translation>
     </message>
     <message>
         <source>Sectors in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektoren in Zone 2</translation>
     </message>
     <message>
         <source>Angular divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkelunterteilungen von Zone 2.</translation>
     </message>
     <message>
         <source>Rings in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Ringe in Zone 3</translation>
     </message>
     <message>
         <source>Radial divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Radiale Unterteilungen von Zone 3.</translation>
     </message>
     <message>
         <source>Sectors in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektoren in Zone 3</translation>
     </message>
     <message>
         <source>Angular divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkelunterteilungen von Zone 3.</translation>
     </message>
     <message>
         <source>Lowest points</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiefste Punkte</translation>
     </message>
     <message>
         <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzahl der tiefsten Punkte einer Region, deren mittlere Höhe (der niedrigste Punktrepräsentant) die Startpunkte bestimmt.</translation>
     </message>
     <message>
         <source>Plane fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenenanpassung</translation>
     </message>
     <message>
         <source>Seed height</source>
-        <translation type="unfinished"></translation>
+        <translation>Startpunkthöhe</translation>
     </message>
     <message>
         <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Startpunkte sind die Punkte der Region unterhalb des niedrigsten Punktrepräsentanten plus dieses Werts.</translation>
     </message>
     <message>
         <source>Ground distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Bodenabstand</translation>
     </message>
     <message>
         <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Punkt innerhalb dieses Abstands von der Ebene seiner Region (darüber oder bis zu 0.5 m darunter) ist Boden. Standardwert 0.07 m, gemessen auf sim:crane_yard (Seeds 1, 2): 0.125 (der KITTI-Wert von Patchwork) erfasst die Fußpunkte von Wänden und Personen, die ein 0.44 m hoher Sensor sieht (Präzision 0.97), 0.05 verliert Recall auf dem Freileitungsgelände des VLP-16.</translation>
     </message>
     <message>
         <source>Plane refits</source>
-        <translation type="unfinished"></translation>
+        <translation>Ebenen-Nachanpassungen</translation>
     </message>
     <message>
         <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
-        <translation type="unfinished"></translation>
+        <translation>PCA-Ebenenanpassungen je Region, jeweils an den Punkten innerhalb von th_dist der vorherigen Ebene.</translation>
     </message>
     <message>
         <source>Minimum points</source>
-        <translation type="unfinished"></translation>
+        <translation>Mindestanzahl Punkte</translation>
     </message>
     <message>
         <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Region mit weniger Punkten passt keine eigene Ebene an und übernimmt die Ebene der inneren Bodenregion.</translation>
     </message>
     <message>
         <source>Maximum slope</source>
-        <translation type="unfinished"></translation>
+        <translation>Maximale Steigung</translation>
     </message>
     <message>
         <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufrichtung: die Ebene einer Region, die stärker als dieser Wert gegen die nivellierte Vertikale geneigt ist, ist kein Boden (Wände, Fahrzeugseiten).</translation>
     </message>
     <message>
         <source>Checks</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfungen</translation>
     </message>
     <message>
         <source>Elevation margin</source>
-        <translation type="unfinished"></translation>
+        <translation>Höhenspielraum</translation>
     </message>
     <message>
         <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Region ist nur dann Boden, wenn ihre Höhe unter der typischen Bodenhöhe ihres Rings liegt (Median der aufrechten Regionen des Frames + 3 robuste Sigma, mindestens dieser Spielraum), oder sie den inneren Boden innerhalb von step_tolerance fortsetzt (ein Hügel), oder sie flacher ist als die mittlere Bodenregion der Zone, ohne ein Objekt darüber.</translation>
     </message>
     <message>
         <source>Step tolerance</source>
-        <translation type="unfinished"></translation>
+        <translation>Stufentoleranz</translation>
     </message>
     <message>
         <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Ebene einer Region muss den Boden der inneren Region fortsetzen: die Höhe ihrer Stützpunkte darf von der der inneren Bodenregion um so viel abweichen ...</translation>
     </message>
     <message>
         <source>Grade allowance</source>
-        <translation type="unfinished"></translation>
+        <translation>Steigungszugabe</translation>
     </message>
     <message>
         <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
-        <translation type="unfinished"></translation>
+        <translation>... plus so viel je Meter zwischen den beiden Regionen (höchstens 10 m Strecke): eine Steigungsänderung, die das Gelände haben kann. Gemessen auf sim:powerline (VLP-16 am Fahrzeug): 0.15 verliert 0.02 Recall an Hügeln.</translation>
     </message>
     <message>
         <source>Object share above an arc</source>
-        <translation type="unfinished"></translation>
+        <translation>Objektanteil über einem Bogen</translation>
     </message>
     <message>
         <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Region mit nur einem Scanbogen (ohne eigene Ebene) ist nur dann Boden, wenn höchstens dieser Anteil ihrer Punkte deutlich (0.3 m) über dem Bogen liegt: mehr bedeutet, dass der Bogen der Fußpunkt einer Wand oder eines Objekts ist.</translation>
     </message>
     <message>
         <source>Reflection depth</source>
-        <translation type="unfinished"></translation>
+        <translation>Reflexionstiefe</translation>
     </message>
     <message>
         <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte in Zone 0, die mehr als diesen Wert unter dem Boden liegen (Mehrwegereflexionen), werden als Rauschen gelabelt.</translation>
     </message>
     <message>
         <source>Noise</source>
-        <translation type="unfinished"></translation>
+        <translation>Rauschen</translation>
     </message>
 </context>
 <context>
     <name>lb::ParameterRow</name>
     <message>
         <source>Actions for this parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktionen für diesen Parameter</translation>
     </message>
     <message>
         <source>Reset to Default</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Standardwert zurücksetzen</translation>
     </message>
     <message>
         <source>Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>Optimieren…</translation>
     </message>
     <message>
         <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 liegt außerhalb des Bereichs %3 bis %4%5; der Wert bleibt %6</translation>
     </message>
     <message>
         <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>, Symbol in der Veröffentlichung &lt;i&gt;%1&lt;/i&gt;</translation>
     </message>
     <message>
         <source>Range %1 to %2%3, step %4; default %5</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereich %1 bis %2%3, Schrittweite %4; Standardwert %5</translation>
     </message>
     <message>
         <source>The slider moves on a log scale.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Schieberegler bewegt sich auf einer logarithmischen Skala.</translation>
     </message>
     <message>
         <source>Arrow keys and the wheel on the slider move one step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pfeiltasten und Mausrad bewegen den Schieberegler um einen Schritt.</translation>
     </message>
 </context>
 <context>
@@ -3151,39 +3151,39 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <name>lb::PlaybackController</name>
     <message>
         <source>&amp;Play / Pause</source>
-        <translation type="unfinished">&amp;Abspielen / Pause</translation>
+        <translation>&amp;Abspielen / Pause</translation>
     </message>
     <message>
         <source>&amp;Next Frame</source>
-        <translation type="unfinished">&amp;Nächster Frame</translation>
+        <translation>&amp;Nächster Frame</translation>
     </message>
     <message>
         <source>Ctrl+Right</source>
-        <translation type="unfinished">Ctrl+Right</translation>
+        <translation>Ctrl+Right</translation>
     </message>
     <message>
         <source>P&amp;revious Frame</source>
-        <translation type="unfinished">&amp;Vorheriger Frame</translation>
+        <translation>&amp;Vorheriger Frame</translation>
     </message>
     <message>
         <source>Ctrl+Left</source>
-        <translation type="unfinished">Ctrl+Left</translation>
+        <translation>Ctrl+Left</translation>
     </message>
     <message>
         <source>&amp;First Frame</source>
-        <translation type="unfinished">&amp;Erster Frame</translation>
+        <translation>&amp;Erster Frame</translation>
     </message>
     <message>
         <source>Ctrl+Home</source>
-        <translation type="unfinished">Ctrl+Home</translation>
+        <translation>Ctrl+Home</translation>
     </message>
     <message>
         <source>&amp;Last Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Letzter Frame</translation>
     </message>
     <message>
         <source>Ctrl+End</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+End</translation>
     </message>
 </context>
 <context>
@@ -3266,7 +3266,7 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source> — boxes left to right: %1</source>
-        <translation type="unfinished"></translation>
+        <translation> — Boxen von links nach rechts: %1</translation>
     </message>
 </context>
 <context>
@@ -3345,19 +3345,19 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>Algorithmus 1 der Veröffentlichung zur Bodenfilterung für Ladekrane (Echtzeit-Bodenfilterung auf dünnen LIDAR-Daten). Jede Messspalte (ein Punkt je Ring bei einem Azimut) wird auf ihre vertikale Ebene projiziert (horizontaler Abstand nach außen, Höhe) und vom untersten Ring aus nach außen durchlaufen: Einheitsvektoren aufeinanderfolgender Punkte, deren Skalarprodukte in einem Speicher von drei gehalten werden; solange die Summe threshold_val übersteigt und jeder Schritt sich um mehr als x_thresh nach außen bewegt, sind die Punkte Boden, andernfalls bricht der Durchlauf ab. Nach der vollen Umdrehung wird eine RANSAC-Ebene (num_iter, thresh_dist, vorzeitiger Abbruch bei inlier_ratio) an die Kandidaten angepasst; jeder Punkt innerhalb von thresh_dist zu ihr ist Boden (ransac_scope all) oder nur die Kandidaten auf ihr (candidates). Benötigt Ringnummern: Velodyne VLP-16, HDL-32E, VLP-32C und der Simulator liefern sie; für Frames ohne Ringe von einem rotierenden Sensor (KITTI .bin, PLY, Ouster-PCDs) rekonstruiert der Runner sie; luftgestützte Punktwolken werden abgelehnt. Standardwerte, die die Veröffentlichung nicht angibt, wurden auf sim:crane_yard gemessen (siehe README, Plugins).</translation>
     </message>
     <message>
         <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Bodenschritt der Veröffentlichungen zu Tragrollenstationen und zum nächsten Hindernis: eine RANSAC-Ebene (das Modell SACMODEL_PLANE oder SACMODEL_PERPENDICULAR_PLANE, wenn eine Achse angegeben ist); Inlier der Ebene sind Boden. Eigene Implementierung mit eigenem geseedetem Zufallsgenerator (kein prozessweites rand()): Punkte ohne Echo am Sensor werden verworfen, kollineare Stichproben ohne Anpassung abgelehnt, Hypothesen anhand einer zufälligen Teilmenge von scoring_points bewertet, und die Stichprobenziehung endet, sobald die Konfidenz erreicht ist, eine Stichprobe nur aus Inliern gezogen zu haben (höchstens max_iterations); die beste Ebene wird an ihren Inliern über alle Punkte nach kleinsten Quadraten nachangepasst, wie die optimierten Koeffizienten von PCL.</translation>
     </message>
     <message>
         <source>Ground by concentric zones (region-wise planes)</source>
-        <translation type="unfinished"></translation>
+        <translation>Boden per konzentrischer Zonen (regionsweise Ebenen)</translation>
     </message>
     <message>
         <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>Regionsweise Bodensegmentierung im Sinne von Patchwork / Patchwork++ (konzentrisches Zonenmodell, regionsweise Ebenenanpassung; eigener Code). Der Frame wird auf einer Bodenebene nivelliert, die aus seinen tiefsten Punkten nahe dem Sensor geschätzt wird, in Polarkoordinaten in 4 Zonen aus Ringen x Sektoren zerlegt, und jede Region passt eine PCA-Ebene an Startpunkte an, die aus ihren tiefsten Punkten wachsen (num_lpr, th_seeds, num_iter Nachanpassungen innerhalb von th_dist). Eine Region ist Boden, wenn ihre Ebene aufrecht ist (max_slope), ihre Höhe den aus den Regionen des Frames auf demselben Ring gelernten Schwellenwert besteht (oder sie flacher ist als der typische Boden der Zone) und sie den Boden der inneren Region fortsetzt; zu kleine oder nur einen Scanbogen dünne Regionen übernehmen die Ebene der inneren Region. Benötigt keine Ringnummern. Standardwerte gemessen auf sim:powerline (VLP-16 am Fahrzeug), sim:crane_yard und KITTI (README, Plugins).</translation>
     </message>
 </context>
 <context>
@@ -3404,27 +3404,27 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;scale&apos; muss &quot;linear&quot; oder &quot;log&quot; sein (log: ein numerischer Parameter mit max &gt; 0)</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Metadatenschlüssel &apos;predicts&apos; muss eine Liste von Klassennamen sein</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;requires&apos; must be a list</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Metadatenschlüssel &apos;requires&apos; muss eine Liste sein</translation>
     </message>
     <message>
         <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unbekannte Fähigkeit &apos;%2&apos; in &apos;requires&apos; (bekannt: %3)</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Stufe &apos;%2&apos;: &apos;reads&apos; muss ein Array von Parameterschlüsseln sein</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Stufe &apos;%2&apos; liest &apos;%3&apos;, das kein Parameter ist</translation>
     </message>
 </context>
 <context>
@@ -3828,19 +3828,19 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     <name>lb::ScanStructure</name>
     <message>
         <source>its coordinates are relative to a survey origin, not to a sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>seine Koordinaten beziehen sich auf einen Vermessungsursprung, nicht auf einen Sensor</translation>
     </message>
     <message>
         <source>it has too few points with a return</source>
-        <translation type="unfinished"></translation>
+        <translation>er hat zu wenige Punkte mit Echo</translation>
     </message>
     <message>
         <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
-        <translation type="unfinished"></translation>
+        <translation>seine Punkte umgeben den Ursprung nicht so, wie es die eines rotierenden Sensors tun</translation>
     </message>
     <message>
         <source>the elevations of its points do not cluster into laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>die Elevationen seiner Punkte gruppieren sich nicht zu Laserringen</translation>
     </message>
 </context>
 <context>
@@ -4387,35 +4387,35 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Entfernungsbilder benötigen ein Strahlenraster; das Muster %2 hat keins (raster verwenden)</translation>
     </message>
     <message>
         <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
-        <translation type="unfinished"></translation>
+        <translation>entweder &apos;path&apos; oder &apos;keyframes&apos; verwenden (dieselbe Liste)</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; muss catmull_rom oder linear sein, nicht &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; benötigt einen &apos;path&apos; aus Keyframes</translation>
     </message>
     <message>
         <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>entweder &apos;%1&apos; oder &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos; verwenden</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; muss eine Liste von {t, x, y, z, roll, pitch, yaw} sein</translation>
     </message>
     <message>
         <source>%1: no such trajectory file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Trajektoriendatei nicht vorhanden</translation>
     </message>
     <message>
         <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Trajektoriendatei ist eine Map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</translation>
     </message>
 </context>
 <context>
@@ -4576,11 +4576,11 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktwolken und Sitzungen (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufzeichnungen und ROS 2-Bags (*.pcap *.pcapng *.db3 *.mcap);;Alle Dateien (*)</translation>
     </message>
 </context>
 <context>
@@ -4699,23 +4699,23 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Other (outside named stages)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sonstiges (außerhalb benannter Stufen)</translation>
     </message>
     <message>
         <source>Levelling on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Nivellierung auf der Bodenebene</translation>
     </message>
     <message>
         <source>Concentric zone model</source>
-        <translation type="unfinished"></translation>
+        <translation>Konzentrisches Zonenmodell</translation>
     </message>
     <message>
         <source>Region-wise plane fitting</source>
-        <translation type="unfinished"></translation>
+        <translation>Regionsweise Ebenenanpassung</translation>
     </message>
     <message>
         <source>Region checks and labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Regionsprüfungen und Labels</translation>
     </message>
 </context>
 <context>
@@ -4809,58 +4809,58 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Score all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Klassen bewerten</translation>
     </message>
     <message>
         <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus: nur die Klassen, die das Plugin laut eigener Angabe vorhersagt, werden bewertet, sodass Objekte von Klassen, die es nie ausgibt, nicht als verfehlt zählen</translation>
     </message>
     <message>
         <source>Scoring all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Klassen werden bewertet</translation>
     </message>
     <message>
         <source>Scoring %1 (the classes %2 predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewertet werden %1 (die Klassen, die %2 vorhersagt)</translation>
     </message>
 </context>
 <context>
     <name>lb::SweepPlots</name>
     <message>
         <source>best of the other parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>bester Wert der übrigen Parameter</translation>
     </message>
     <message>
         <source>mean</source>
-        <translation type="unfinished">Mittelwert</translation>
+        <translation>Mittelwert</translation>
     </message>
     <message>
         <source>combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombinationen</translation>
     </message>
     <message>
         <source>Precision-recall of </source>
-        <translation type="unfinished"></translation>
+        <translation>Präzision/Sensitivität von </translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished">Sensitivität (Recall)</translation>
+        <translation>Sensitivität (Recall)</translation>
     </message>
     <message>
         <source>precision</source>
-        <translation type="unfinished">Präzision</translation>
+        <translation>Präzision</translation>
     </message>
     <message>
         <source>Pareto set</source>
-        <translation type="unfinished"></translation>
+        <translation>Pareto-Menge</translation>
     </message>
     <message>
         <source>Objective vs time</source>
-        <translation type="unfinished"></translation>
+        <translation>Zielgröße gegen Laufzeit</translation>
     </message>
     <message>
         <source>mean total time per frame (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>mittlere Gesamtzeit je Frame (ms)</translation>
     </message>
 </context>
 <context>
@@ -4914,31 +4914,31 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>First frame (Ctrl+Home)</source>
-        <translation type="unfinished"></translation>
+        <translation>Erster Frame (Strg+Pos1)</translation>
     </message>
     <message>
         <source>Previous frame (Ctrl+Left)</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorheriger Frame (Strg+Links)</translation>
     </message>
     <message>
         <source>Play / pause (Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abspielen / Pause (Leertaste)</translation>
     </message>
     <message>
         <source>Next frame (Ctrl+Right)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächster Frame (Strg+Rechts)</translation>
     </message>
     <message>
         <source>Last frame (Ctrl+End)</source>
-        <translation type="unfinished"></translation>
+        <translation>Letzter Frame (Strg+Ende)</translation>
     </message>
     <message>
         <source>frame %1 · %2 / %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Frame %1 · %2 / %3</translation>
     </message>
     <message>
         <source>frame %1 · %2 / ∞</source>
-        <translation type="unfinished"></translation>
+        <translation>Frame %1 · %2 / ∞</translation>
     </message>
 </context>
 <context>
@@ -4981,581 +4981,581 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
-        <translation type="unfinished"></translation>
+        <translation>Verstrichene Zeit des gesamten Algorithmusaufrufs; „Sonstige“ ist der Anteil außerhalb der benannten Stufen.</translation>
     </message>
 </context>
 <context>
     <name>lb::Tune</name>
     <message>
         <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ein Sweep benötigt aufgezeichnete oder simulierte Frames, keine Live-Quelle</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs --frames N</source>
-        <translation type="unfinished">%1: eine unbegrenzte Quelle benötigt --frames N</translation>
+        <translation>%1: eine unbegrenzte Quelle benötigt --frames N</translation>
     </message>
     <message>
         <source>%1: no part.json (not the output of sweep --shard)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine part.json (keine Ausgabe von sweep --shard)</translation>
     </message>
     <message>
         <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein Sweep-Teil (kind &quot;sweep&quot;, shard [I, N], spec)</translation>
     </message>
     <message>
         <source>%1: missing (incomplete sweep part)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: fehlt (unvollständiger Sweep-Teil)</translation>
     </message>
     <message>
         <source>%1: truncated record</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: abgeschnittener Datensatz</translation>
     </message>
     <message>
         <source>merge: no sweep parts given</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: keine Sweep-Teile angegeben</translation>
     </message>
     <message>
         <source>%1 and %2 are parts of different sweeps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 und %2 sind Teile verschiedener Sweeps</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 is out of range</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Shard %2/%3 liegt außerhalb des Bereichs</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Shard %2/%3 doppelt angegeben</translation>
     </message>
     <message>
         <source>merge: shard %1/%2 of the sweep is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: Shard %1/%2 des Sweeps fehlt</translation>
     </message>
     <message>
         <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Optionen des Sweeps werden nicht mehr gleich aufgelöst (Plugin oder Parameter geändert)</translation>
     </message>
     <message>
         <source>merge: combination %1 appears in two parts</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: Kombination %1 kommt in zwei Teilen vor</translation>
     </message>
     <message>
         <source>merge: the parts hold %1 of %2 combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: die Teile enthalten %1 von %2 Kombinationen</translation>
     </message>
     <message>
         <source>%1: unreadable sweep record near &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unlesbarer Sweep-Datensatz bei &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ein Sweep von %2 %3, installiert ist aber das Plugin %4 %5</translation>
     </message>
     <message>
         <source>--split %1: %2 has %3 frames, too few to split</source>
-        <translation type="unfinished"></translation>
+        <translation>--split %1: %2 hat %3 Frames, zu wenige zum Aufteilen</translation>
     </message>
     <message>
         <source>sweep: give at least one --vary KEY=…</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: mindestens ein --vary KEY=… angeben</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: unbekannter Parameter &apos;%2&apos;</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: leere Werteliste</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: &apos;%2&apos; wird doppelt variiert</translation>
     </message>
     <message>
         <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: --objective angeben (z. B. objects.accuracy:CLASS); &apos;%1&apos; nennt keine Klasse</translation>
     </message>
     <message>
         <source>--max-ms must be positive</source>
-        <translation type="unfinished"></translation>
+        <translation>--max-ms muss positiv sein</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
-        <translation type="unfinished">--match-radius muss eine positive Anzahl Meter sein</translation>
+        <translation>--match-radius muss eine positive Anzahl Meter sein</translation>
     </message>
     <message>
         <source>--split must be a fraction between 0 and 1 (exclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>--split muss ein Anteil zwischen 0 und 1 sein (ausschließlich)</translation>
     </message>
     <message>
         <source>--split and --validate exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--split und --validate schließen einander aus</translation>
     </message>
     <message>
         <source>the number of validated combinations must be at least 1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Anzahl der validierten Kombinationen muss mindestens 1 sein</translation>
     </message>
     <message>
         <source>sweep: give at least one SOURCE</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: mindestens eine SOURCE angeben</translation>
     </message>
     <message>
         <source>--shard I/N needs 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard I/N erfordert 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard wird mit --search refine nicht unterstützt: jeder Verfeinerungsschritt hängt von allen früheren Ergebnissen ab; ein Raster aufteilen und ohne Shards verfeinern</translation>
     </message>
     <message>
         <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard wird mit --validate oder --split nicht unterstützt: die Validierung benötigt die besten aller Kombinationen; die zusammengeführte best.yaml mit eval validieren</translation>
     </message>
     <message>
         <source>sweep: more than %1 combinations; vary fewer values</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: mehr als %1 Kombinationen; weniger Werte variieren</translation>
     </message>
     <message>
         <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Arbeitsbereich eines anderen Sweeps (andere Optionen); entfernen oder ein anderes --out wählen</translation>
     </message>
     <message>
         <source>%1: does not belong to this sweep; remove the work area</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: gehört nicht zu diesem Sweep; den Arbeitsbereich entfernen</translation>
     </message>
     <message>
         <source>a range is LO:HI:STEP (three numbers)</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Bereich ist LO:HI:STEP (drei Zahlen)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist ein %2-Parameter: eine Werteliste angeben, keinen Bereich</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist nicht %2</translation>
     </message>
     <message>
         <source>an integer</source>
-        <translation type="unfinished"></translation>
+        <translation>eine ganze Zahl</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zahl</translation>
     </message>
     <message>
         <source>the step must be positive, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Schrittweite muss positiv sein, nicht %1</translation>
     </message>
     <message>
         <source>LO is greater than HI</source>
-        <translation type="unfinished"></translation>
+        <translation>LO ist größer als HI</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must stay within [%2, %3]</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; muss innerhalb von [%2, %3] bleiben</translation>
     </message>
     <message>
         <source>%1 values; at most %2 per parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Werte; höchstens %2 je Parameter</translation>
     </message>
     <message>
         <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
-        <translation type="unfinished"></translation>
+        <translation>KEY=V1,V2,… oder KEY=LO:HI:STEP erwartet</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished">unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
+        <translation>unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; wird doppelt variiert</translation>
     </message>
     <message>
         <source>empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>leere Werteliste</translation>
     </message>
     <message>
         <source>empty value in the list</source>
-        <translation type="unfinished"></translation>
+        <translation>leerer Wert in der Liste</translation>
     </message>
     <message>
         <source>value &apos;%1&apos; given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>Wert &apos;%1&apos; doppelt angegeben</translation>
     </message>
     <message>
         <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
-        <translation type="unfinished"></translation>
+        <translation>--search &apos;%1&apos;: grid, random:N (N &gt;= 1, optional random:N:SEED) oder refine erwartet</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS oder objects.f1:CLASS erwartet</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;: &apos;%2&apos; ist keine Klasse der Klassentabelle</translation>
     </message>
 </context>
 <context>
     <name>lb::TunePanel</name>
     <message>
         <source>Apply tuned parameters (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgestimmte Parameter übernehmen (%1)</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Im Bereich Algorithmus ein Plugin wählen, um seine Parameter abzustimmen.</translation>
     </message>
     <message>
         <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist kein Parameter des Plugins im Bereich Algorithmus</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst im Bereich Algorithmus ein Plugin wählen.</translation>
     </message>
     <message>
         <source>Choose a parameter to vary.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen zu variierenden Parameter wählen.</translation>
     </message>
     <message>
         <source>Open a source first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst eine Quelle öffnen.</translation>
     </message>
     <message>
         <source>There is no frame on screen.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es wird kein Frame angezeigt.</translation>
     </message>
     <message numerus="yes">
         <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Zuerst die Labels speichern: %n anderer Frame hat ungespeicherte Änderungen.</numerusform>
+            <numerusform>Zuerst die Labels speichern: %n andere Frames haben ungespeicherte Änderungen.</numerusform>
         </translation>
     </message>
     <message>
         <source>The session has no labeled frames yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung hat noch keine gelabelten Frames.</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <source>Mean ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Mittelwert ms</translation>
     </message>
     <message>
         <source>Note</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis</translation>
     </message>
     <message numerus="yes">
         <source>Running %n combination(s)…</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Kombination wird ausgeführt…</numerusform>
+            <numerusform>%n Kombinationen werden ausgeführt…</numerusform>
         </translation>
     </message>
     <message>
         <source>Canceling…</source>
-        <translation type="unfinished"></translation>
+        <translation>Wird abgebrochen…</translation>
     </message>
     <message>
         <source>not eligible</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht zulässig</translation>
     </message>
     <message>
         <source>best</source>
-        <translation type="unfinished"></translation>
+        <translation>beste</translation>
     </message>
     <message>
         <source>%1 over two parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 über zwei Parameter</translation>
     </message>
     <message>
         <source>%1 against %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gegen %2</translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Kombination in %1 s. Beste: %2 (%3 %4). Einen Punkt oder eine Zeile anklicken, um sie zu übernehmen.</numerusform>
+            <numerusform>%n Kombinationen in %1 s. Beste: %2 (%3 %4). Einen Punkt oder eine Zeile anklicken, um sie zu übernehmen.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Kombination in %1 s; keine ist zulässig (Zielgröße undefiniert oder über dem Zeitbudget).</numerusform>
+            <numerusform>%n Kombinationen in %1 s; keine ist zulässig (Zielgröße undefiniert oder über dem Zeitbudget).</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n combination(s); nothing was applied or written.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Nach %n Kombination abgebrochen; nichts wurde übernommen oder geschrieben.</numerusform>
+            <numerusform>Nach %n Kombinationen abgebrochen; nichts wurde übernommen oder geschrieben.</numerusform>
         </translation>
     </message>
     <message>
         <source>Combination %1 has not finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombination %1 ist noch nicht fertig.</translation>
     </message>
     <message>
         <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Bereich Algorithmus zeigt ein anderes Plugin als der Sweep (%1).</translation>
     </message>
     <message>
         <source>The Algorithm panel already shows %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Bereich Algorithmus zeigt bereits %1.</translation>
     </message>
     <message>
         <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 übernommen (rückgängig mit Strg+Z hier oder über die Schaltfläche Rückgängig).</translation>
     </message>
     <message>
         <source>Run a sweep first: there is no combination to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst einen Sweep ausführen: es gibt keine Kombination zum Speichern.</translation>
     </message>
     <message>
         <source>Saved %1 as %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 als %2 gespeichert.</translation>
     </message>
     <message>
         <source>Tune</source>
-        <translation type="unfinished"></translation>
+        <translation>Tuning</translation>
     </message>
     <message>
         <source>&amp;Algorithm</source>
-        <translation type="unfinished">Al&amp;gorithmus</translation>
+        <translation>Al&amp;gorithmus</translation>
     </message>
     <message>
         <source>&amp;Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tuning…</translation>
     </message>
     <message>
         <source>Sweep one or two parameters and apply the best combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen oder zwei Parameter variieren und die beste Kombination übernehmen</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished">&amp;Bearbeiten</translation>
+        <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rückgängig</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiederholen</translation>
     </message>
     <message>
         <source>&amp;Vary:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Variieren:</translation>
     </message>
     <message>
         <source>&amp;And:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Und:</translation>
     </message>
     <message>
         <source>Points F1</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte F1</translation>
     </message>
     <message>
         <source>Points IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkte IoU</translation>
     </message>
     <message>
         <source>Objects accuracy TP / (TP + FN + FP)</source>
-        <translation type="unfinished"></translation>
+        <translation>Objektgenauigkeit TP / (TP + FN + FP)</translation>
     </message>
     <message>
         <source>Objects F1</source>
-        <translation type="unfinished"></translation>
+        <translation>Objekte F1</translation>
     </message>
     <message>
         <source>of</source>
-        <translation type="unfinished"></translation>
+        <translation>von</translation>
     </message>
     <message>
         <source>&amp;Objective:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zielgröße:</translation>
     </message>
     <message>
         <source>Frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>Angezeigter Frame</translation>
     </message>
     <message>
         <source>All frames of the source</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Frames der Quelle</translation>
     </message>
     <message>
         <source>Labeled frames of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelabelte Frames der Sitzung</translation>
     </message>
     <message>
         <source>at most </source>
-        <translation type="unfinished"></translation>
+        <translation>höchstens </translation>
     </message>
     <message>
         <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus der Quelle gelesene Frames (bei einer Aufzeichnung alle bis zu dieser Zahl; ein Simulator ohne Frame-Anzahl benötigt sie)</translation>
     </message>
     <message>
         <source>&amp;Frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Frames:</translation>
     </message>
     <message>
         <source>Grid (every combination)</source>
-        <translation type="unfinished"></translation>
+        <translation>Raster (jede Kombination)</translation>
     </message>
     <message>
         <source>Refine (grid, then halve the steps around the best)</source>
-        <translation type="unfinished"></translation>
+        <translation>Verfeinern (Raster, dann die Schritte um die beste halbieren)</translation>
     </message>
     <message>
         <source>no time budget</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Zeitbudget</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Combinations slower than this (mean total per frame) cannot be the best</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombinationen, die langsamer sind (mittlere Gesamtzeit je Frame), können nicht die beste sein</translation>
     </message>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Suche:</translation>
     </message>
     <message>
         <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
-        <translation type="unfinished"></translation>
+        <translation>alles (z. B. channels&gt;=6 oder range:0-30)</translation>
     </message>
     <message>
         <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
-        <translation type="unfinished"></translation>
+        <translation>Interessenbereiche wie bei --roi, durch Leerzeichen getrennt (ihre Schnittmenge wird bewertet)</translation>
     </message>
     <message>
         <source>&amp;Region:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Bereich:</translation>
     </message>
     <message>
         <source>&amp;Run Sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>Sweep &amp;ausführen</translation>
     </message>
     <message>
         <source>Run every combination on the frames (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>Jede Kombination auf den Frames ausführen (Enter)</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Abbrechen</translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Stop the sweep; nothing is applied or written (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Sweep anhalten; nichts wird übernommen oder geschrieben (Esc)</translation>
     </message>
     <message>
         <source>%v / %m</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m</translation>
     </message>
     <message>
         <source>Click a point or a cell to apply that combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Punkt oder eine Zelle anklicken, um diese Kombination zu übernehmen</translation>
     </message>
     <message>
         <source>Click a row to apply that combination to the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Zeile anklicken, um diese Kombination in den Bereich Algorithmus zu übernehmen</translation>
     </message>
     <message>
         <source>Save as &amp;Preset…</source>
-        <translation type="unfinished"></translation>
+        <translation>Als &amp;Voreinstellung speichern…</translation>
     </message>
     <message>
         <source>Write the selected combination (else the best) as a preset YAML</source>
-        <translation type="unfinished"></translation>
+        <translation>Die ausgewählte Kombination (sonst die beste) als YAML-Voreinstellung schreiben</translation>
     </message>
     <message>
         <source>Undo %1 (Ctrl+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 rückgängig machen (Strg+Z)</translation>
     </message>
     <message>
         <source>Redo %1 (Ctrl+Shift+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wiederholen (Strg+Umschalt+Z)</translation>
     </message>
     <message>
         <source>Save preset</source>
-        <translation type="unfinished">Voreinstellung speichern</translation>
+        <translation>Voreinstellung speichern</translation>
     </message>
     <message>
         <source>Presets (*.yaml)</source>
-        <translation type="unfinished">Voreinstellungen (*.yaml)</translation>
+        <translation>Voreinstellungen (*.yaml)</translation>
     </message>
     <message>
         <source>%1: a live source can only be tuned on the frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eine Live-Quelle kann nur auf dem angezeigten Frame abgestimmt werden</translation>
     </message>
     <message>
         <source>the frame on screen has no labels to score against</source>
-        <translation type="unfinished"></translation>
+        <translation>der angezeigte Frame hat keine Labels zum Bewerten</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs a frame limit</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eine unbegrenzte Quelle benötigt eine Frame-Grenze</translation>
     </message>
 </context>
 <context>
     <name>lb::TuneVaryRow</name>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereich</translation>
     </message>
     <message>
         <source>List</source>
-        <translation type="unfinished"></translation>
+        <translation>Liste</translation>
     </message>
     <message>
         <source>A range from low to high (inclusive) in steps, or a list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Bereich von unten bis oben (einschließlich) in Schritten oder eine Werteliste</translation>
     </message>
     <message>
         <source>Lowest value</source>
-        <translation type="unfinished"></translation>
+        <translation>Kleinster Wert</translation>
     </message>
     <message>
         <source>Highest value (included when the steps reach it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Größter Wert (enthalten, wenn die Schritte ihn erreichen)</translation>
     </message>
     <message>
         <source>Step between values</source>
-        <translation type="unfinished"></translation>
+        <translation>Schrittweite zwischen den Werten</translation>
     </message>
     <message>
         <source>values, comma-separated</source>
-        <translation type="unfinished"></translation>
+        <translation>Werte, kommagetrennt</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>bis</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt</translation>
     </message>
     <message>
         <source>— none —</source>
-        <translation type="unfinished"></translation>
+        <translation>— keiner —</translation>
     </message>
     <message numerus="yes">
         <source>%n value(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Wert</numerusform>
+            <numerusform>%n Werte</numerusform>
         </translation>
     </message>
 </context>
@@ -5687,11 +5687,11 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eine VLS-128-Kalibrierung benötigt 128 Einträge unter lasers:</translation>
     </message>
     <message>
         <source>%1: laser_id %2 is out of range or repeated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: laser_id %2 liegt außerhalb des Bereichs oder ist doppelt</translation>
     </message>
 </context>
 <context>
@@ -6165,315 +6165,315 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
-        <translation type="unfinished"></translation>
+        <translation>Velodyne-Modell: vlp16, vlp16_hires, hdl32e, vlp32c oder vls128 (nur Bags).</translation>
     </message>
     <message>
         <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
-        <translation type="unfinished"></translation>
+        <translation>--model: &apos;%1&apos; muss vlp16, vlp16_hires, hdl32e, vlp32c oder vls128 sein</translation>
     </message>
     <message>
         <source>%1: --shard needs a recording or simulated source, not a live stream</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: --shard benötigt eine Aufzeichnung oder simulierte Quelle, keinen Live-Stream</translation>
     </message>
     <message>
         <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
-        <translation type="unfinished"></translation>
+        <translation>Durchsatz: %1 Frames/s, %2 Punkte/s (aus der mittleren verstrichenen Zeit des gesamten Aufrufs)</translation>
     </message>
     <message>
         <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
-        <translation type="unfinished"></translation>
+        <translation>Prozessorzeit: %1 ms je Aufruf (Mittelwert, alle Threads), das %2-Fache der verstrichenen Zeit</translation>
     </message>
     <message>
         <source>--messages must be points or packets</source>
-        <translation type="unfinished"></translation>
+        <translation>--messages muss points oder packets sein</translation>
     </message>
     <message>
         <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
-        <translation type="unfinished"></translation>
+        <translation>convert: --messages packets benötigt eine pcap-Aufzeichnung als Eingabe (ein Bag wird als points konvertiert)</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2: %3 Pakete in %4 VelodyneScan-Nachrichten</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2: %3 Frames, %4 Punkte (PointCloud2 auf /points)</translation>
     </message>
     <message>
         <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgabeformat: pcd, ply, las, bin, csv, mcap oder hdf5 (eine Datei OUT.h5).</translation>
     </message>
     <message>
         <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur MCAP: points (PointCloud2 je Frame) oder packets (VelodyneScan, nur Aufzeichnungen; dort Standard).</translation>
     </message>
     <message>
         <source>convert: --messages applies to --format mcap only</source>
-        <translation type="unfinished"></translation>
+        <translation>convert: --messages gilt nur für --format mcap</translation>
     </message>
     <message>
         <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit --shard: das Teilverzeichnis für &apos;lidarbench-cli merge&apos;.</translation>
     </message>
     <message>
         <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Diagramme (Stufenzeiten, TP/FN/FP je Frame, Objektkarte) als PNGs in DIR schreiben; ein Markdown-Bericht bettet sie ein.</translation>
     </message>
     <message>
         <source>Score every class (default: only the classes the plugin declares it predicts).</source>
-        <translation type="unfinished"></translation>
+        <translation>Jede Klasse bewerten (Standard: nur die Klassen, die das Plugin laut eigener Angabe vorhersagt).</translation>
     </message>
     <message>
         <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
-        <translation type="unfinished"></translation>
+        <translation>eval: --shard I/N und --out DIR gehören zusammen (--out ist das Teilverzeichnis)</translation>
     </message>
     <message>
         <source>Output directory for the merged result (must not exist yet).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgabeverzeichnis für das zusammengeführte Ergebnis (darf noch nicht existieren).</translation>
     </message>
     <message>
         <source>merge: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: --out DIR ist erforderlich</translation>
     </message>
     <message>
         <source>%1: already exists; merge writes a new directory</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: existiert bereits; merge schreibt ein neues Verzeichnis</translation>
     </message>
     <message>
         <source>merge: %1 is a sweep part, but this build has no sweep support</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 ist ein Sweep-Teil, dieser Build unterstützt aber keine Sweeps</translation>
     </message>
     <message>
         <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: unbekannte kind &apos;%2&apos; (eval, run oder sweep)</translation>
     </message>
     <message>
         <source>merged %1 %2 parts -&gt; %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 %2-Teile zusammengeführt -&gt; %3</translation>
     </message>
     <message>
         <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
-        <translation type="unfinished"></translation>
+        <translation>pcap oder mcap (VelodyneScan-Nachrichten, eine je Umdrehung); Standard aus der Dateiendung.</translation>
     </message>
     <message>
         <source>record: --format must be pcap or mcap</source>
-        <translation type="unfinished"></translation>
+        <translation>record: --format muss pcap oder mcap sein</translation>
     </message>
     <message>
         <source>%1: no data packets were received</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: es wurden keine Datenpakete empfangen</translation>
     </message>
     <message>
         <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
-        <translation type="unfinished"></translation>
+        <translation>Frame-Format: pcd (Standard), las, bin, csv, ply, pcap (Velodyne-Sensoren), hdf5 (--out ist eine Datei) oder range (16-Bit-PNG-Bilder für Entfernung, Intensität und Labels).</translation>
     </message>
     <message>
         <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 oder eine Sensor-.yaml-Datei.</translation>
     </message>
     <message>
         <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate: --format muss pcd, las, bin, csv, ply, pcap, hdf5 oder range sein</translation>
     </message>
     <message>
         <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard &apos;%1&apos;: I/N mit 0 &lt;= I &lt; N erwartet</translation>
     </message>
     <message>
         <source>ETA %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Restzeit %1</translation>
     </message>
     <message>
         <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Kombinationen ausgewertet (%3 aus einem unterbrochenen Lauf zurückgelesen), Zielgröße %4</translation>
     </message>
     <message>
         <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
-        <translation type="unfinished"></translation>
+        <translation>keine zulässige Kombination (Zielgröße undefiniert oder über --max-ms); keine best.yaml</translation>
     </message>
     <message>
         <source>best: %1  objective %2  mean %3 ms per frame</source>
-        <translation type="unfinished"></translation>
+        <translation>beste: %1  Zielgröße %2  Mittelwert %3 ms je Frame</translation>
     </message>
     <message>
         <source>combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombination</translation>
     </message>
     <message>
         <source>parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>Parameter</translation>
     </message>
     <message>
         <source>train</source>
-        <translation type="unfinished"></translation>
+        <translation>Training</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>Validierung</translation>
     </message>
     <message>
         <source>gap</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand</translation>
     </message>
     <message>
         <source>Train vs validation (%1):</source>
-        <translation type="unfinished"></translation>
+        <translation>Training gegen Validierung (%1):</translation>
     </message>
     <message>
         <source>written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>geschrieben: %1</translation>
     </message>
     <message>
         <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Parameter variieren (wiederholbar): KEY=V1,V2,... oder KEY=LO:HI:STEP (einschließlich).</translation>
     </message>
     <message>
         <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
-        <translation type="unfinished"></translation>
+        <translation>grid (alle Kombinationen, Standard), random:N[:SEED] (N Stichproben mit Seed) oder refine (Raster, dann Koordinatenabstieg vom besten Punkt aus mit Halbierung der Schritte).</translation>
     </message>
     <message>
         <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
-        <translation type="unfinished"></translation>
+        <translation>Was „beste“ bedeutet: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) oder objects.f1:CLASS.</translation>
     </message>
     <message>
         <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombinationen, deren mittlere Gesamtzeit je Frame MS übersteigt, sind nicht zulässig.</translation>
     </message>
     <message>
         <source>Use the first N frames of each source.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die ersten N Frames jeder Quelle verwenden.</translation>
     </message>
     <message>
         <source>Score the best combinations on these held-out sources (all up to the next option).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die besten Kombinationen auf diesen zurückgehaltenen Quellen bewerten (alle bis zur nächsten Option).</translation>
     </message>
     <message>
         <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf dem ersten Anteil F der Frames jeder Quelle trainieren, auf dem Rest validieren.</translation>
     </message>
     <message>
         <source>How many of the best combinations to validate (default 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wie viele der besten Kombinationen validiert werden (Standard 5).</translation>
     </message>
     <message>
         <source>Run only the I-th of N disjoint parts of the combinations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur den I-ten von N disjunkten Teilen der Kombinationen ausführen.</translation>
     </message>
     <message>
         <source>Worker threads (default: all cores).</source>
-        <translation type="unfinished"></translation>
+        <translation>Worker-Threads (Standard: alle Kerne).</translation>
     </message>
     <message>
         <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
-        <translation type="unfinished"></translation>
+        <translation>Plugins unveränderte Stufen zwischen Kombinationen nicht wiederverwenden lassen (für Messungen).</translation>
     </message>
     <message>
         <source>Output directory.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgabeverzeichnis.</translation>
     </message>
     <message>
         <source>Print a JSON summary on standard output.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine JSON-Zusammenfassung auf der Standardausgabe ausgeben.</translation>
     </message>
     <message>
         <source>sweep: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: --out DIR ist erforderlich</translation>
     </message>
     <message>
         <source>sweep: plots skipped (this build has no offscreen renderer)</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: Diagramme übersprungen (dieser Build hat keinen Offscreen-Renderer)</translation>
     </message>
     <message>
         <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eval --plots benötigt den Offscreen-Renderer (dieser Build hat LB_BUILD_RENDER=OFF)</translation>
     </message>
     <message>
         <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation type="unfinished"></translation>
+        <translation>SOURCE ist eine Datei (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), ein Datensatz-Wurzelverzeichnis, ein ROS 2-Bag (bag:PATH[?topic=NAME&amp;...], ein Bag-Ordner, .db3 oder .mcap), udp://ADDR:PORT oder sim:NAME[?key=value&amp;...].</translation>
     </message>
     <message>
         <source>%1: malformed frame evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: fehlerhafte Frame-Auswertung</translation>
     </message>
     <message>
         <source>%1: a frame evaluation has no frame index</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eine Frame-Auswertung hat keinen Frame-Index</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 und %2 wurden mit verschiedenen Klassentabellen bewertet (classes.yaml)</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 und %2 wurden mit verschiedenen Klassentabellen geschrieben (classes.yaml)</translation>
     </message>
     <message>
         <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 ist in zwei Teilen (%2 und %3); die Teile eines run enthalten disjunkte Frames</translation>
     </message>
     <message>
         <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ist ein Verzeichnis; --format hdf5 schreibt eine Datei (z. B. out.h5)</translation>
     </message>
     <message>
         <source>%1: timing state lacks &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: dem Laufzeitzustand fehlt &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: &apos;shard&apos; muss [I, N] mit 0 &lt;= I &lt; N sein</translation>
     </message>
     <message>
         <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard: &apos;%1&apos; muss I/N mit 0 &lt;= I &lt; N sein (der I-te von N Teilen, ab 0 gezählt)</translation>
     </message>
     <message>
         <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur Teil I von N verarbeiten (ab 0; zusammenhängende Blöcke von Frames) und ein Teilverzeichnis für &apos;lidarbench-cli merge&apos; schreiben.</translation>
     </message>
     <message>
         <source>%1: not a JSON object (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein JSON-Objekt (%2)</translation>
     </message>
     <message>
         <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein Teilverzeichnis (keine part.json; Teile mit --shard I/N schreiben)</translation>
     </message>
     <message>
         <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 ist ein Teil von &apos;%2&apos;, %3 aber ein Teil von &apos;%4&apos;; nur Teile eines Befehls zusammenführen</translation>
     </message>
     <message>
         <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 ist Shard %2, %3 aber Shard %4; die Teile eines Befehls haben dasselbe N</translation>
     </message>
     <message>
         <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 und %2 sind Teile verschiedener Befehle (&apos;%3&apos; unterscheidet sich)</translation>
     </message>
     <message>
         <source>%1/part.json: its frame range is not that of shard %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: sein Frame-Bereich ist nicht der von Shard %2</translation>
     </message>
     <message>
         <source>merge: shard %1 is given twice (%2 and %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: Shard %1 ist doppelt angegeben (%2 und %3)</translation>
     </message>
     <message>
         <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: Shard(s) %1 fehlen; merge benötigt alle %2 Teile des Befehls</translation>
     </message>
     <message>
         <source>%1: a timing stage has no id</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eine Laufzeitstufe hat keine id</translation>
     </message>
     <message>
         <source>%1: stage point counts must be [stage, points] pairs</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Punktzahlen der Stufen müssen Paare [stage, points] sein</translation>
     </message>
     <message>
         <source>%1: the part was made by %2 %3 but this installation has version %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Teil wurde von %2 %3 erstellt, diese Installation hat aber Version %4</translation>
     </message>
 </context>
 <context>
@@ -6516,15 +6516,15 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwellwerte abstimmen: jede Kombination variierter Parameter wie eval bewerten, die beste auswählen.</translation>
     </message>
     <message>
         <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Quelle beschreiben: bei einem Bag Topics, Typen, Nachrichtenanzahl und Zeitspanne; bei jeder anderen Frames, Rate und Zähler.</translation>
     </message>
     <message>
         <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Teilverzeichnisse eines aufgeteilten eval, run oder sweep (--shard I/N) zu einem Ergebnis zusammenführen.</translation>
     </message>
 </context>
 <context>
@@ -6658,19 +6658,19 @@ Wiederherstellen? Wiederhergestellte Labels werden nur angezeigt und erst beim S
     </message>
     <message>
         <source>Labels: class (ground truth)</source>
-        <translation type="unfinished"></translation>
+        <translation>Labels: Klasse (Referenz)</translation>
     </message>
     <message>
         <source>Labels: class (from the file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Labels: Klasse (aus der Datei)</translation>
     </message>
     <message>
         <source>Algorithm output: predicted class</source>
-        <translation type="unfinished"></translation>
+        <translation>Algorithmusausgabe: vorhergesagte Klasse</translation>
     </message>
     <message>
         <source>Errors: algorithm output vs labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler: Algorithmusausgabe gegen Labels</translation>
     </message>
 </context>
 </TS>

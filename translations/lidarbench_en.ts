@@ -5,7 +5,10 @@
     <name>lb::AlgorithmPanel</name>
     <message numerus="yes">
         <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
-        <translation><numerusform>%n parameter differs from the plugin defaults (marked ●)</numerusform><numerusform>%n parameters differ from the plugin defaults (marked ●)</numerusform></translation>
+        <translation>
+            <numerusform>%n parameter differs from the plugin defaults (marked ●)</numerusform>
+            <numerusform>%n parameters differ from the plugin defaults (marked ●)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -32,19 +35,31 @@
     <name>lb::LabelStore</name>
     <message numerus="yes">
         <source>Erase %Ln point(s)</source>
-        <translation><numerusform>Erase %Ln point</numerusform><numerusform>Erase %Ln points</numerusform></translation>
+        <translation>
+            <numerusform>Erase %Ln point</numerusform>
+            <numerusform>Erase %Ln points</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Label %Ln point(s) as %1</source>
-        <translation><numerusform>Label %Ln point as %1</numerusform><numerusform>Label %Ln points as %1</numerusform></translation>
+        <translation>
+            <numerusform>Label %Ln point as %1</numerusform>
+            <numerusform>Label %Ln points as %1</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Change %Ln point label(s)</source>
-        <translation><numerusform>Change %Ln point label</numerusform><numerusform>Change %Ln point labels</numerusform></translation>
+        <translation>
+            <numerusform>Change %Ln point label</numerusform>
+            <numerusform>Change %Ln point labels</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Create %1 object %2 (%Ln point(s))</source>
-        <translation><numerusform>Create %1 object %2 (%Ln point)</numerusform><numerusform>Create %1 object %2 (%Ln points)</numerusform></translation>
+        <translation>
+            <numerusform>Create %1 object %2 (%Ln point)</numerusform>
+            <numerusform>Create %1 object %2 (%Ln points)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -75,30 +90,48 @@
     <name>lb::TunePanel</name>
     <message numerus="yes">
         <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
-        <translation><numerusform>Save the labels first: %n other frame has unsaved edits.</numerusform><numerusform>Save the labels first: %n other frames have unsaved edits.</numerusform></translation>
+        <translation>
+            <numerusform>Save the labels first: %n other frame has unsaved edits.</numerusform>
+            <numerusform>Save the labels first: %n other frames have unsaved edits.</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Running %n combination(s)…</source>
-        <translation><numerusform>Running %n combination…</numerusform><numerusform>Running %n combinations…</numerusform></translation>
+        <translation>
+            <numerusform>Running %n combination…</numerusform>
+            <numerusform>Running %n combinations…</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
-        <translation><numerusform>%n combination in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</numerusform><numerusform>%n combinations in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</numerusform></translation>
+        <translation>
+            <numerusform>%n combination in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</numerusform>
+            <numerusform>%n combinations in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
-        <translation><numerusform>%n combination in %1 s; none is eligible (objective undefined or over the time budget).</numerusform><numerusform>%n combinations in %1 s; none is eligible (objective undefined or over the time budget).</numerusform></translation>
+        <translation>
+            <numerusform>%n combination in %1 s; none is eligible (objective undefined or over the time budget).</numerusform>
+            <numerusform>%n combinations in %1 s; none is eligible (objective undefined or over the time budget).</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n combination(s); nothing was applied or written.</source>
-        <translation><numerusform>Canceled after %n combination; nothing was applied or written.</numerusform><numerusform>Canceled after %n combinations; nothing was applied or written.</numerusform></translation>
+        <translation>
+            <numerusform>Canceled after %n combination; nothing was applied or written.</numerusform>
+            <numerusform>Canceled after %n combinations; nothing was applied or written.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>lb::TuneVaryRow</name>
     <message numerus="yes">
         <source>%n value(s)</source>
-        <translation><numerusform>%n value</numerusform><numerusform>%n values</numerusform></translation>
+        <translation>
+            <numerusform>%n value</numerusform>
+            <numerusform>%n values</numerusform>
+        </translation>
     </message>
 </context>
 </TS>

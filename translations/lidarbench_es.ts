@@ -44,13 +44,13 @@
     </message>
     <message>
         <source>Reset to Defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>Restablecer valores predeterminados</translation>
     </message>
     <message numerus="yes">
         <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n parámetro difiere de los valores predeterminados del complemento (marcado con ●)</numerusform>
+            <numerusform>%n parámetros difieren de los valores predeterminados del complemento (marcados con ●)</numerusform>
         </translation>
     </message>
 </context>
@@ -100,207 +100,207 @@
     <name>lb::Bag</name>
     <message>
         <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es un archivo rosbag2 sqlite3 ni un archivo MCAP</translation>
     </message>
     <message>
         <source>%1: mixes sqlite3 and MCAP files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mezcla archivos sqlite3 y MCAP</translation>
     </message>
     <message>
         <source>%1: no rosbag2_bagfile_information</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: falta rosbag2_bagfile_information</translation>
     </message>
     <message>
         <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: los bags rosbag2 comprimidos (%2) no son compatibles; descomprímalos primero con &apos;ros2 bag convert&apos;</translation>
     </message>
     <message>
         <source>%1: lists no bag files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no enumera ningún archivo de bag</translation>
     </message>
     <message>
         <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: falta el archivo de bag %2 (indicado en metadata.yaml)</translation>
     </message>
     <message>
         <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no hay ningún archivo metadata.yaml, .db3 ni .mcap en esta carpeta</translation>
     </message>
     <message>
         <source>%1: interpolation must be sequence or driver</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: interpolation debe ser sequence o driver</translation>
     </message>
     <message>
         <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: clave desconocida &apos;%2&apos; (se esperaba topic, model, return, calibration, interpolation)</translation>
     </message>
     <message>
         <source>%1: no topic %2 (topics: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no existe el tópico %2 (tópicos: %3)</translation>
     </message>
     <message>
         <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el tópico %2 tiene el tipo %3, que no es compatible (%4, %5 o %6)</translation>
     </message>
     <message>
         <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no hay ningún tópico de nube de puntos ni de paquetes Velodyne (tópicos: %2)</translation>
     </message>
     <message>
         <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: hay varios tópicos legibles; elija uno con bag:PATH?topic=NAME: %2</translation>
     </message>
     <message>
         <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el tópico %2 está serializado como &apos;%3&apos;; solo se admite cdr</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: tópico %2, mensaje %3: %4</translation>
     </message>
     <message>
         <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el tópico %2 no tiene marcas de tiempo de paquete ni de cabecera; los tiempos de los fotogramas son los tiempos de recepción del bag</translation>
     </message>
     <message>
         <source>%1: topic %2: frame %3 could not be decoded again</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: tópico %2: el fotograma %3 no se pudo volver a decodificar</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el tópico %2, mensaje %3, no tiene marca de tiempo de cabecera; se usa el tiempo de recepción del bag</translation>
     </message>
     <message>
         <source>%1: topic %2 has %3 frames; there is no frame %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el tópico %2 tiene %3 fotogramas; no existe el fotograma %4</translation>
     </message>
     <message>
         <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no hay paquetes de datos Velodyne (puerto UDP 2368, 1206 bytes)</translation>
     </message>
     <message>
         <source>CDR message of %1 bytes has no encapsulation header</source>
-        <translation type="unfinished"></translation>
+        <translation>el mensaje CDR de %1 bytes no tiene cabecera de encapsulación</translation>
     </message>
     <message>
         <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
-        <translation type="unfinished"></translation>
+        <translation>encapsulación CDR no compatible %1 %2 (solo XCDR1 little/big endian: 00 01 / 00 00)</translation>
     </message>
     <message>
         <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
-        <translation type="unfinished"></translation>
+        <translation>CDR %1 de %2 bytes en el desplazamiento %3 sobrepasa el final del mensaje de %4 bytes</translation>
     </message>
     <message>
         <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
-        <translation type="unfinished"></translation>
+        <translation>la longitud de secuencia CDR %1 en el desplazamiento %2 necesita al menos %3 bytes, pero quedan %4</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished">%1: %2</translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>implausible uncompressed size %1</source>
-        <translation type="unfinished"></translation>
+        <translation>tamaño sin comprimir inverosímil %1</translation>
     </message>
     <message>
         <source>uncompressed chunk of %1 bytes claims %2</source>
-        <translation type="unfinished"></translation>
+        <translation>un bloque sin comprimir de %1 bytes declara %2</translation>
     </message>
     <message>
         <source>corrupt zstd chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>bloque zstd dañado (%1)</translation>
     </message>
     <message>
         <source>zstd chunk inflates to %1 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>el bloque zstd se descomprime a %1 bytes, no a %2</translation>
     </message>
     <message>
         <source>corrupt lz4 chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>bloque lz4 dañado (%1)</translation>
     </message>
     <message>
         <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
-        <translation type="unfinished"></translation>
+        <translation>el bloque lz4 se descomprime a %1 bytes, no a %2 (¿truncado?)</translation>
     </message>
     <message>
         <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
-        <translation type="unfinished"></translation>
+        <translation>compresión de bloque no compatible &apos;%1&apos; (none, zstd o lz4)</translation>
     </message>
     <message>
         <source>zstd compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>falló la compresión zstd (%1)</translation>
     </message>
     <message>
         <source>lz4 compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>falló la compresión lz4 (%1)</translation>
     </message>
     <message>
         <source>%1: field of %2 bytes runs past the record&apos;s end</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: un campo de %2 bytes sobrepasa el final del registro</translation>
     </message>
     <message>
         <source>%1: corrupt MCAP at offset %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: MCAP dañado en el desplazamiento %2: %3</translation>
     </message>
     <message>
         <source>%1: message on unknown channel %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: mensaje en un canal desconocido %2</translation>
     </message>
     <message>
         <source>%1: cannot open</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede abrir</translation>
     </message>
     <message>
         <source>%1: write failed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: falló la escritura</translation>
     </message>
     <message>
         <source>%1: cannot create</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede crear</translation>
     </message>
     <message>
         <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: un paquete VelodyneScan debe tener 1206 bytes, no %2</translation>
     </message>
     <message>
         <source>%1: cannot rename into place (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede renombrar al destino (%2)</translation>
     </message>
     <message>
         <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>los datos de PointCloud2 tienen %1 bytes, menos que row_step × height = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>row_step %1 de PointCloud2 es menor que width × point_step = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
-        <translation type="unfinished"></translation>
+        <translation>el campo &apos;%1&apos; de PointCloud2 tiene un tipo de datos desconocido %2</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
-        <translation type="unfinished"></translation>
+        <translation>el campo &apos;%1&apos; de PointCloud2 (desplazamiento %2) no cabe en point_step %3</translation>
     </message>
     <message>
         <source>PointCloud2 has no x, y and z fields</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 no tiene campos x, y y z</translation>
     </message>
     <message>
         <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es un archivo rosbag2 sqlite3 legible (%2)</translation>
     </message>
     <message>
         <source>%1: no such bag file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no existe el archivo de bag</translation>
     </message>
     <message>
         <source>%1: message row %2 has disappeared</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la fila de mensaje %2 ha desaparecido</translation>
     </message>
     <message>
         <source>%1: cannot open as sqlite3 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se puede abrir como sqlite3 (%2)</translation>
     </message>
 </context>
 <context>
@@ -346,14 +346,14 @@
     <name>lb::Capabilities</name>
     <message>
         <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el fotograma %2 no tiene campo ring y sus puntos no proceden de un sensor giratorio en el origen (%3): %4 necesita anillos por láser</translation>
     </message>
 </context>
 <context>
     <name>lb::ChartView</name>
     <message>
         <source>Open in Window</source>
-        <translation type="unfinished"></translation>
+        <translation>Abrir en ventana</translation>
     </message>
 </context>
 <context>
@@ -548,15 +548,15 @@
     </message>
     <message>
         <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation type="unfinished">%1: el fotograma %2 no tiene etiquetas (labels/%3.label u objects/%3.yaml)</translation>
+        <translation>%1: el fotograma %2 no tiene etiquetas (labels/%3.label u objects/%3.yaml)</translation>
     </message>
     <message>
         <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation type="unfinished">%1: el fotograma %2 no tiene etiquetas; indique --labels DIR (la raíz de un conjunto de datos etiquetado)</translation>
+        <translation>%1: el fotograma %2 no tiene etiquetas; indique --labels DIR (la raíz de un conjunto de datos etiquetado)</translation>
     </message>
     <message>
         <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: predice la clase &apos;%2&apos;, que no está en la tabla de clases</translation>
     </message>
 </context>
 <context>
@@ -711,15 +711,15 @@
     </message>
     <message>
         <source>(the classes the plugin predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>(las clases que predice el complemento)</translation>
     </message>
     <message>
         <source>Classes scored</source>
-        <translation type="unfinished"></translation>
+        <translation>Clases puntuadas</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished">Gráficos</translation>
+        <translation>Gráficos</translation>
     </message>
 </context>
 <context>
@@ -745,7 +745,7 @@
     </message>
     <message>
         <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es un archivo que LidarBench pueda abrir (nubes de puntos: pcd, ply, las, csv/xyz/txt, KITTI bin; capturas: pcap; bags de ROS 2: db3, mcap o su carpeta; carpetas de conjuntos de datos; archivos de sesión)</translation>
     </message>
 </context>
 <context>
@@ -796,7 +796,7 @@
     </message>
     <message>
         <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
-        <translation type="unfinished"></translation>
+        <translation>formato desconocido &apos;%1&apos; (se esperaba pcd, ply, las, bin, csv, pcap o hdf5)</translation>
     </message>
 </context>
 <context>
@@ -830,11 +830,11 @@
     </message>
     <message>
         <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
-        <translation type="unfinished"></translation>
+        <translation>un punto tiene el anillo %1: el método del producto escalar admite como máximo %2 anillos</translation>
     </message>
     <message>
         <source>no point of the frame has a ring number</source>
-        <translation type="unfinished"></translation>
+        <translation>ningún punto del fotograma tiene número de anillo</translation>
     </message>
 </context>
 <context>
@@ -856,165 +856,165 @@
     <name>lb::GroundPlaneRansac</name>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">el fotograma tiene coordenadas NaN o infinitas</translation>
+        <translation>el fotograma tiene coordenadas NaN o infinitas</translation>
     </message>
     <message>
         <source>fewer than 3 points with a return: no plane can be fitted</source>
-        <translation type="unfinished"></translation>
+        <translation>menos de 3 puntos con retorno: no se puede ajustar ningún plano</translation>
     </message>
     <message>
         <source>no ground plane: every sample was collinear or outside the axis constraint</source>
-        <translation type="unfinished"></translation>
+        <translation>no hay plano del suelo: todas las muestras eran colineales o estaban fuera de la restricción del eje</translation>
     </message>
 </context>
 <context>
     <name>lb::GroundZones</name>
     <message>
         <source>empty frame</source>
-        <translation type="unfinished">fotograma vacío</translation>
+        <translation>fotograma vacío</translation>
     </message>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">el fotograma tiene coordenadas NaN o infinitas</translation>
+        <translation>el fotograma tiene coordenadas NaN o infinitas</translation>
     </message>
     <message>
         <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
-        <translation type="unfinished"></translation>
+        <translation>ground.zones: las zonas necesitan min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</translation>
     </message>
     <message>
         <source>no point lies between min_range and max_range of the sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>ningún punto se encuentra entre min_range y max_range del sensor</translation>
     </message>
 </context>
 <context>
     <name>lb::Hdf5</name>
     <message>
         <source>missing dataset &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>falta el conjunto de datos &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a dataset (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; no es un conjunto de datos (%2)</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be %2, not %3</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;%1&apos; debe ser %2, no %3</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;%1&apos; debe ser unidimensional</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;%1&apos; declara %2 valores (como máximo %3)</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;%1&apos; tiene %2 valores para %3 puntos</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;%1&apos; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede leer el conjunto de datos &apos;%1&apos; (%2)</translation>
     </message>
     <message>
         <source>&apos;objects&apos; is not a dataset</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;objects&apos; no es un conjunto de datos</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;objects&apos; debe ser un compuesto {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;objects&apos; debe ser unidimensional</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>el conjunto de datos &apos;objects&apos; es demasiado largo</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;objects&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede leer el conjunto de datos &apos;objects&apos;</translation>
     </message>
     <message>
         <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
-        <translation type="unfinished"></translation>
+        <translation>el atributo &apos;%1&apos; debe ser [x, y, z, roll, pitch, yaw]</translation>
     </message>
     <message>
         <source>%1: group %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: grupo %2: %3</translation>
     </message>
     <message>
         <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
-        <translation type="unfinished"></translation>
+        <translation>el atributo &apos;format&apos; es &apos;%1&apos;, no lidarbench-hdf5</translation>
     </message>
     <message>
         <source>format_version %1 is not supported (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>format_version %1 no es compatible (1)</translation>
     </message>
     <message>
         <source>missing group /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>falta el grupo /frames</translation>
     </message>
     <message>
         <source>/frames is not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>/frames no es un grupo</translation>
     </message>
     <message>
         <source>cannot list /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede enumerar /frames</translation>
     </message>
     <message>
         <source>not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>no es un grupo</translation>
     </message>
     <message>
         <source>attribute &apos;origin&apos; must be [x, y, z]</source>
-        <translation type="unfinished"></translation>
+        <translation>el atributo &apos;origin&apos; debe ser [x, y, z]</translation>
     </message>
     <message>
         <source>not an HDF5 file</source>
-        <translation type="unfinished"></translation>
+        <translation>no es un archivo HDF5</translation>
     </message>
     <message>
         <source>cannot open as HDF5 (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede abrir como HDF5 (%1)</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
-        <translation type="unfinished">%1: el fotograma %2 no existe (%3 fotogramas)</translation>
+        <translation>%1: el fotograma %2 no existe (%3 fotogramas)</translation>
     </message>
     <message>
         <source>%1: the deflate level must be 0–9</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el nivel de deflate debe estar entre 0 y 9</translation>
     </message>
     <message>
         <source>this HDF5 library has no deflate filter</source>
-        <translation type="unfinished"></translation>
+        <translation>esta biblioteca HDF5 no tiene filtro deflate</translation>
     </message>
     <message>
         <source>cannot create the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede crear el archivo (%1)</translation>
     </message>
     <message>
         <source>cannot create group /frames (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede crear el grupo /frames (%1)</translation>
     </message>
     <message>
         <source>%1: group %2: %3 labels for %4 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: grupo %2: %3 etiquetas para %4 puntos</translation>
     </message>
     <message>
         <source>cannot create the group (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede crear el grupo (%1)</translation>
     </message>
     <message>
         <source>cannot write dataset &apos;objects&apos; (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede escribir el conjunto de datos &apos;objects&apos; (%1)</translation>
     </message>
     <message>
         <source>cannot write the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>no se puede escribir el archivo (%1)</translation>
     </message>
 </context>
 <context>
@@ -1080,7 +1080,7 @@
     </message>
     <message>
         <source>%1: read error after %2 of %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: error de lectura tras %2 de %3 puntos</translation>
     </message>
 </context>
 <context>
@@ -1352,11 +1352,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Playback paused while labeling</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducción en pausa durante el etiquetado</translation>
     </message>
     <message>
         <source>%1 (%2 % of the frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2 % del fotograma)</translation>
     </message>
 </context>
 <context>
@@ -1446,39 +1446,39 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message numerus="yes">
         <source>Erase %Ln point(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Borrar %Ln punto</numerusform>
+            <numerusform>Borrar %Ln puntos</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Label %Ln point(s) as %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Etiquetar %Ln punto como %1</numerusform>
+            <numerusform>Etiquetar %Ln puntos como %1</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Change %Ln point label(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Cambiar %Ln etiqueta de punto</numerusform>
+            <numerusform>Cambiar %Ln etiquetas de puntos</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Create %1 object %2 (%Ln point(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Crear objeto %1 %2 (%Ln punto)</numerusform>
+            <numerusform>Crear objeto %1 %2 (%Ln puntos)</numerusform>
         </translation>
     </message>
     <message>
         <source>Delete %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Eliminar objeto %1 %2</translation>
     </message>
     <message>
         <source>Edit %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Editar objeto %1 %2</translation>
     </message>
 </context>
 <context>
@@ -1979,30 +1979,30 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>&amp;Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Mensajes…</translation>
     </message>
     <message>
         <source>%1[*] – LidarBench</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] – LidarBench</translation>
     </message>
 </context>
 <context>
     <name>lb::MessagePanel</name>
     <message>
         <source>All Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>Todos los mensajes…</translation>
     </message>
     <message>
         <source>Dismiss</source>
-        <translation type="unfinished"></translation>
+        <translation>Descartar</translation>
     </message>
     <message>
         <source>Messages</source>
-        <translation type="unfinished"></translation>
+        <translation>Mensajes</translation>
     </message>
     <message>
         <source>No messages in this session.</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay mensajes en esta sesión.</translation>
     </message>
 </context>
 <context>
@@ -2659,294 +2659,294 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
-        <translation type="unfinished"></translation>
+        <translation>Límite superior de hipótesis extraídas (incluidas las extracciones colineales); la parada adaptativa suele terminar mucho antes (escalar ransac_iterations).</translation>
     </message>
     <message>
         <source>Confidence</source>
-        <translation type="unfinished"></translation>
+        <translation>Confianza</translation>
     </message>
     <message>
         <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
-        <translation type="unfinished"></translation>
+        <translation>El muestreo se detiene cuando la probabilidad de haber extraído al menos una muestra formada solo por inliers alcanza este valor, para la mejor proporción de inliers vista hasta el momento: log(1 - confidence) / log(1 - w^3) hipótesis.</translation>
     </message>
     <message>
         <source>Scoring points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos de puntuación</translation>
     </message>
     <message>
         <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las hipótesis se puntúan sobre este número de puntos extraídos al azar (0 = todos); los inliers finales y el reajuste por mínimos cuadrados usan todos los puntos. 20000 mantiene baratas las iteraciones de un fotograma de 240k puntos; en crane_yard el resultado es el mismo que puntuando todos los puntos.</translation>
     </message>
     <message>
         <source>Sensor height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del sensor</translation>
     </message>
     <message>
         <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura del sensor sobre el suelo; 0 la estima a partir del fotograma (el plano de nivelación).</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished">Sensor</translation>
+        <translation>Sensor</translation>
     </message>
     <message>
         <source>Level on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Nivelar sobre el plano del suelo</translation>
     </message>
     <message>
         <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
-        <translation type="unfinished"></translation>
+        <translation>Estimar la orientación del suelo a partir de los puntos más bajos cercanos al sensor y trabajar en ese marco, de modo que los sensores inclinados (crane_yard tilt 20) vean zonas niveladas.</translation>
     </message>
     <message>
         <source>Maximum tilt</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclinación máxima</translation>
     </message>
     <message>
         <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un plano de nivelación más inclinado que este valor no se considera fiable; se usa el marco del sensor tal cual.</translation>
     </message>
     <message>
         <source>Minimum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia mínima</translation>
     </message>
     <message>
         <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Los puntos más cercanos que este valor (y los puntos sin retorno en el origen) quedan sin etiqueta.</translation>
     </message>
     <message>
         <source>Zones</source>
-        <translation type="unfinished"></translation>
+        <translation>Zonas</translation>
     </message>
     <message>
         <source>Maximum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia máxima</translation>
     </message>
     <message>
         <source>Outer radius of the last zone; farther points are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio exterior de la última zona; los puntos más lejanos quedan sin etiqueta.</translation>
     </message>
     <message>
         <source>Zone 1 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Inicio de la zona 1</translation>
     </message>
     <message>
         <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio interior de la zona 1 (la zona 0 empieza en min_range).</translation>
     </message>
     <message>
         <source>Zone 2 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Inicio de la zona 2</translation>
     </message>
     <message>
         <source>Inner radius of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio interior de la zona 2.</translation>
     </message>
     <message>
         <source>Zone 3 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Inicio de la zona 3</translation>
     </message>
     <message>
         <source>Inner radius of zone 3 (it runs to max_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>Radio interior de la zona 3 (llega hasta max_range).</translation>
     </message>
     <message>
         <source>Rings in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Anillos en la zona 0</translation>
     </message>
     <message>
         <source>Radial divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones radiales de la zona 0.</translation>
     </message>
     <message>
         <source>Sectors in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Sectores en la zona 0</translation>
     </message>
     <message>
         <source>Angular divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones angulares de la zona 0.</translation>
     </message>
     <message>
         <source>Rings in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Anillos en la zona 1</translation>
     </message>
     <message>
         <source>Radial divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones radiales de la zona 1.</translation>
     </message>
     <message>
         <source>Sectors in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sectores en la zona 1</translation>
     </message>
     <message>
         <source>Angular divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones angulares de la zona 1.</translation>
     </message>
     <message>
         <source>Rings in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Anillos en la zona 2</translation>
     </message>
     <message>
         <source>Radial divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones radiales de la zona 2.</translation>
     </message>
     <message>
         <source>Sectors in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Sectores en la zona 2</translation>
     </message>
     <message>
         <source>Angular divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones angulares de la zona 2.</translation>
     </message>
     <message>
         <source>Rings in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Anillos en la zona 3</translation>
     </message>
     <message>
         <source>Radial divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones radiales de la zona 3.</translation>
     </message>
     <message>
         <source>Sectors in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Sectores en la zona 3</translation>
     </message>
     <message>
         <source>Angular divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Divisiones angulares de la zona 3.</translation>
     </message>
     <message>
         <source>Lowest points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos más bajos</translation>
     </message>
     <message>
         <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Número de puntos más bajos de una región cuya altura media (el representante del punto más bajo) inicia las semillas.</translation>
     </message>
     <message>
         <source>Plane fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajuste de plano</translation>
     </message>
     <message>
         <source>Seed height</source>
-        <translation type="unfinished"></translation>
+        <translation>Altura de semilla</translation>
     </message>
     <message>
         <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las semillas son los puntos de la región por debajo del representante del punto más bajo más este valor.</translation>
     </message>
     <message>
         <source>Ground distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Distancia al suelo</translation>
     </message>
     <message>
         <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un punto a esta distancia del plano de su región (por encima, o hasta 0.5 m por debajo) es suelo. Valor predeterminado 0.07 m, medido en sim:crane_yard (semillas 1, 2): 0.125 (el valor de Patchwork para KITTI) toma el pie de las paredes y de las personas vistas por un sensor a 0.44 m de altura (precisión 0.97), 0.05 pierde exhaustividad en el terreno de líneas eléctricas del VLP-16.</translation>
     </message>
     <message>
         <source>Plane refits</source>
-        <translation type="unfinished"></translation>
+        <translation>Reajustes del plano</translation>
     </message>
     <message>
         <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustes de plano por PCA por región, cada uno sobre los puntos a menos de th_dist del plano anterior.</translation>
     </message>
     <message>
         <source>Minimum points</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntos mínimos</translation>
     </message>
     <message>
         <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una región con menos puntos no ajusta un plano propio y toma el plano de la región de suelo interior a ella.</translation>
     </message>
     <message>
         <source>Maximum slope</source>
-        <translation type="unfinished"></translation>
+        <translation>Pendiente máxima</translation>
     </message>
     <message>
         <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
-        <translation type="unfinished"></translation>
+        <translation>Orientación: un plano de región inclinado más de este valor respecto a la vertical nivelada no es suelo (paredes, laterales de vehículos).</translation>
     </message>
     <message>
         <source>Checks</source>
-        <translation type="unfinished"></translation>
+        <translation>Comprobaciones</translation>
     </message>
     <message>
         <source>Elevation margin</source>
-        <translation type="unfinished"></translation>
+        <translation>Margen de elevación</translation>
     </message>
     <message>
         <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una región es suelo solo si su altura está por debajo de la altura típica del suelo de su anillo (mediana de las regiones no inclinadas del fotograma + 3 sigma robustas, al menos este margen), o si continúa el suelo interior dentro de step_tolerance (una colina), o si es más plana que la región de suelo mediana de la zona sin ningún objeto encima.</translation>
     </message>
     <message>
         <source>Step tolerance</source>
-        <translation type="unfinished"></translation>
+        <translation>Tolerancia de escalón</translation>
     </message>
     <message>
         <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
-        <translation type="unfinished"></translation>
+        <translation>El plano de una región debe continuar el suelo de la región interior a ella: la altura de su soporte puede diferir de la de la región de suelo interior en esta cantidad ...</translation>
     </message>
     <message>
         <source>Grade allowance</source>
-        <translation type="unfinished"></translation>
+        <translation>Margen de pendiente</translation>
     </message>
     <message>
         <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
-        <translation type="unfinished"></translation>
+        <translation>... más esta cantidad por metro entre las dos regiones (como máximo 10 m de recorrido): un cambio de pendiente que puede tener el terreno. Medido en sim:powerline (vehículo con VLP-16): 0.15 pierde 0.02 de exhaustividad en colinas.</translation>
     </message>
     <message>
         <source>Object share above an arc</source>
-        <translation type="unfinished"></translation>
+        <translation>Proporción de objetos sobre un arco</translation>
     </message>
     <message>
         <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
-        <translation type="unfinished"></translation>
+        <translation>Una región que contiene un único arco de barrido (sin plano propio) es suelo solo si como máximo esta proporción de sus puntos está bastante (0.3 m) por encima del arco: una proporción mayor significa que el arco es el pie de una pared o de un objeto.</translation>
     </message>
     <message>
         <source>Reflection depth</source>
-        <translation type="unfinished"></translation>
+        <translation>Profundidad de reflexión</translation>
     </message>
     <message>
         <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Los puntos de la zona 0 situados más de este valor por debajo del suelo (reflexiones multitrayecto) se etiquetan como ruido.</translation>
     </message>
     <message>
         <source>Noise</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruido</translation>
     </message>
 </context>
 <context>
     <name>lb::ParameterRow</name>
     <message>
         <source>Actions for this parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>Acciones para este parámetro</translation>
     </message>
     <message>
         <source>Reset to Default</source>
-        <translation type="unfinished"></translation>
+        <translation>Restablecer valor predeterminado</translation>
     </message>
     <message>
         <source>Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustar…</translation>
     </message>
     <message>
         <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 está fuera del rango de %3 a %4%5; el valor sigue siendo %6</translation>
     </message>
     <message>
         <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>, símbolo del artículo &lt;i&gt;%1&lt;/i&gt;</translation>
     </message>
     <message>
         <source>Range %1 to %2%3, step %4; default %5</source>
-        <translation type="unfinished"></translation>
+        <translation>Rango de %1 a %2%3, paso %4; predeterminado %5</translation>
     </message>
     <message>
         <source>The slider moves on a log scale.</source>
-        <translation type="unfinished"></translation>
+        <translation>El control deslizante se mueve en escala logarítmica.</translation>
     </message>
     <message>
         <source>Arrow keys and the wheel on the slider move one step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las teclas de flecha y la rueda sobre el control deslizante mueven un paso.</translation>
     </message>
 </context>
 <context>
@@ -3151,39 +3151,39 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <name>lb::PlaybackController</name>
     <message>
         <source>&amp;Play / Pause</source>
-        <translation type="unfinished">&amp;Reproducir / Pausar</translation>
+        <translation>&amp;Reproducir / Pausar</translation>
     </message>
     <message>
         <source>&amp;Next Frame</source>
-        <translation type="unfinished">Fotograma &amp;siguiente</translation>
+        <translation>Fotograma &amp;siguiente</translation>
     </message>
     <message>
         <source>Ctrl+Right</source>
-        <translation type="unfinished">Ctrl+Right</translation>
+        <translation>Ctrl+Right</translation>
     </message>
     <message>
         <source>P&amp;revious Frame</source>
-        <translation type="unfinished">Fotograma &amp;anterior</translation>
+        <translation>Fotograma &amp;anterior</translation>
     </message>
     <message>
         <source>Ctrl+Left</source>
-        <translation type="unfinished">Ctrl+Left</translation>
+        <translation>Ctrl+Left</translation>
     </message>
     <message>
         <source>&amp;First Frame</source>
-        <translation type="unfinished">&amp;Primer fotograma</translation>
+        <translation>&amp;Primer fotograma</translation>
     </message>
     <message>
         <source>Ctrl+Home</source>
-        <translation type="unfinished">Ctrl+Home</translation>
+        <translation>Ctrl+Home</translation>
     </message>
     <message>
         <source>&amp;Last Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>Ú&amp;ltimo fotograma</translation>
     </message>
     <message>
         <source>Ctrl+End</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+End</translation>
     </message>
 </context>
 <context>
@@ -3266,7 +3266,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source> — boxes left to right: %1</source>
-        <translation type="unfinished"></translation>
+        <translation> — cajas de izquierda a derecha: %1</translation>
     </message>
 </context>
 <context>
@@ -3345,19 +3345,19 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>Algoritmo 1 del artículo de filtrado del suelo para grúas cargadoras (filtrado del suelo en tiempo real sobre datos LIDAR dispersos). Cada columna de disparo (un punto por anillo en un acimut) se proyecta sobre su plano vertical (distancia horizontal hacia fuera, altura) y se recorre hacia fuera desde el anillo más bajo: vectores unitarios de puntos consecutivos, cuyos productos escalares se guardan en una memoria de tres; mientras la suma supera threshold_val y cada paso se aleja más de x_thresh, los puntos son suelo; si no, el recorrido se interrumpe. Tras la revolución completa se ajusta un plano RANSAC (num_iter, thresh_dist, salida anticipada en inlier_ratio) a los candidatos; todo punto a menos de thresh_dist de él es suelo (ransac_scope all), o solo los candidatos que están en él (candidates). Necesita números de anillo: Velodyne VLP-16, HDL-32E, VLP-32C y el simulador los proporcionan; para fotogramas sin anillos de un sensor giratorio (KITTI .bin, PLY, PCD de Ouster) el ejecutor los reconstruye; las nubes aerotransportadas se rechazan. Los valores predeterminados que el artículo no indica se midieron en sim:crane_yard (véase README, Plugins).</translation>
     </message>
     <message>
         <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
-        <translation type="unfinished"></translation>
+        <translation>La etapa de suelo de los artículos de soportes de rodillos y de obstáculo más cercano: un plano RANSAC (el modelo SACMODEL_PLANE, o SACMODEL_PERPENDICULAR_PLANE cuando se indica un eje); los inliers del plano son suelo. Implementación propia con su propio generador con semilla (sin rand() global del proceso): se descartan los puntos sin retorno en el sensor, las muestras colineales se rechazan sin ajustar, las hipótesis se puntúan sobre un subconjunto aleatorio de scoring_points y el muestreo se detiene cuando se alcanza la confianza de haber extraído una muestra formada solo por inliers (como máximo max_iterations); el mejor plano se reajusta por mínimos cuadrados sobre sus inliers entre todos los puntos, como los coeficientes optimizados de PCL.</translation>
     </message>
     <message>
         <source>Ground by concentric zones (region-wise planes)</source>
-        <translation type="unfinished"></translation>
+        <translation>Suelo por zonas concéntricas (planos por regiones)</translation>
     </message>
     <message>
         <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmentación del suelo por regiones al estilo de Patchwork / Patchwork++ (modelo de zonas concéntricas, ajuste de planos por regiones; código propio). El fotograma se nivela sobre un plano del suelo estimado a partir de sus puntos más bajos cercanos al sensor, se divide en 4 zonas de anillos x sectores en coordenadas polares, y cada región ajusta un plano por PCA a semillas que crecen a partir de sus puntos más bajos (num_lpr, th_seeds, num_iter reajustes dentro de th_dist). Una región es suelo cuando su plano no está inclinado (max_slope), su altura cumple el umbral aprendido de las regiones del fotograma en el mismo anillo (o es más plana que el suelo típico de la zona) y continúa el suelo de la región interior a ella; las regiones demasiado pequeñas o tan finas como un arco de barrido toman el plano de la región interior. No necesita números de anillo. Valores predeterminados medidos en sim:powerline (vehículo con VLP-16), sim:crane_yard y KITTI (README, Plugins).</translation>
     </message>
 </context>
 <context>
@@ -3404,27 +3404,27 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;scale&apos; debe ser &quot;linear&quot; o &quot;log&quot; (log: un parámetro numérico con max &gt; 0)</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la clave de metadatos &apos;predicts&apos; debe ser una lista de nombres de clase</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;requires&apos; must be a list</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la clave de metadatos &apos;requires&apos; debe ser una lista</translation>
     </message>
     <message>
         <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: capacidad desconocida &apos;%2&apos; en &apos;requires&apos; (conocidas: %3)</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: etapa &apos;%2&apos;: &apos;reads&apos; debe ser un array de claves de parámetros</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la etapa &apos;%2&apos; lee &apos;%3&apos;, que no es un parámetro</translation>
     </message>
 </context>
 <context>
@@ -3828,19 +3828,19 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <name>lb::ScanStructure</name>
     <message>
         <source>its coordinates are relative to a survey origin, not to a sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>sus coordenadas son relativas a un origen topográfico, no a un sensor</translation>
     </message>
     <message>
         <source>it has too few points with a return</source>
-        <translation type="unfinished"></translation>
+        <translation>tiene muy pocos puntos con retorno</translation>
     </message>
     <message>
         <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
-        <translation type="unfinished"></translation>
+        <translation>sus puntos no rodean el origen como los de un sensor giratorio</translation>
     </message>
     <message>
         <source>the elevations of its points do not cluster into laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>las elevaciones de sus puntos no se agrupan en anillos láser</translation>
     </message>
 </context>
 <context>
@@ -4387,35 +4387,35 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: las imágenes de distancia necesitan una cuadrícula de rayos; el patrón %2 no la tiene (use raster)</translation>
     </message>
     <message>
         <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
-        <translation type="unfinished"></translation>
+        <translation>use &apos;path&apos; o &apos;keyframes&apos; (la misma lista), no ambos</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; debe ser catmull_rom o linear, no &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; necesita un &apos;path&apos; de fotogramas clave</translation>
     </message>
     <message>
         <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>use &apos;%1&apos; o &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;, no ambos</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; debe ser una lista de {t, x, y, z, roll, pitch, yaw}</translation>
     </message>
     <message>
         <source>%1: no such trajectory file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no existe el archivo de trayectoria</translation>
     </message>
     <message>
         <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
-        <translation type="unfinished"></translation>
+        <translation>un archivo de trayectoria es un mapa {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</translation>
     </message>
 </context>
 <context>
@@ -4576,11 +4576,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nubes de puntos y sesiones (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;Todos los archivos (*)</translation>
     </message>
     <message>
         <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Capturas y bags de ROS 2 (*.pcap *.pcapng *.db3 *.mcap);;Todos los archivos (*)</translation>
     </message>
 </context>
 <context>
@@ -4699,23 +4699,23 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Other (outside named stages)</source>
-        <translation type="unfinished"></translation>
+        <translation>Otros (fuera de las etapas con nombre)</translation>
     </message>
     <message>
         <source>Levelling on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Nivelación sobre el plano del suelo</translation>
     </message>
     <message>
         <source>Concentric zone model</source>
-        <translation type="unfinished"></translation>
+        <translation>Modelo de zonas concéntricas</translation>
     </message>
     <message>
         <source>Region-wise plane fitting</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajuste de planos por regiones</translation>
     </message>
     <message>
         <source>Region checks and labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Comprobaciones y etiquetas de regiones</translation>
     </message>
 </context>
 <context>
@@ -4809,58 +4809,58 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Score all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntuar todas las clases</translation>
     </message>
     <message>
         <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
-        <translation type="unfinished"></translation>
+        <translation>Desactivado: solo se puntúan las clases que el complemento declara que predice, de modo que los objetos de clases que nunca produce no se cuentan como omitidos</translation>
     </message>
     <message>
         <source>Scoring all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntuando todas las clases</translation>
     </message>
     <message>
         <source>Scoring %1 (the classes %2 predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntuando %1 (las clases que predice %2)</translation>
     </message>
 </context>
 <context>
     <name>lb::SweepPlots</name>
     <message>
         <source>best of the other parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>mejor de los demás parámetros</translation>
     </message>
     <message>
         <source>mean</source>
-        <translation type="unfinished">media</translation>
+        <translation>media</translation>
     </message>
     <message>
         <source>combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>combinaciones</translation>
     </message>
     <message>
         <source>Precision-recall of </source>
-        <translation type="unfinished"></translation>
+        <translation>Precisión-exhaustividad de </translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished">exhaustividad</translation>
+        <translation>exhaustividad</translation>
     </message>
     <message>
         <source>precision</source>
-        <translation type="unfinished">precisión</translation>
+        <translation>precisión</translation>
     </message>
     <message>
         <source>Pareto set</source>
-        <translation type="unfinished"></translation>
+        <translation>Conjunto de Pareto</translation>
     </message>
     <message>
         <source>Objective vs time</source>
-        <translation type="unfinished"></translation>
+        <translation>Objetivo frente a tiempo</translation>
     </message>
     <message>
         <source>mean total time per frame (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>tiempo total medio por fotograma (ms)</translation>
     </message>
 </context>
 <context>
@@ -4914,31 +4914,31 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>First frame (Ctrl+Home)</source>
-        <translation type="unfinished"></translation>
+        <translation>Primer fotograma (Ctrl+Home)</translation>
     </message>
     <message>
         <source>Previous frame (Ctrl+Left)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotograma anterior (Ctrl+Left)</translation>
     </message>
     <message>
         <source>Play / pause (Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>Reproducir / pausar (Space)</translation>
     </message>
     <message>
         <source>Next frame (Ctrl+Right)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotograma siguiente (Ctrl+Right)</translation>
     </message>
     <message>
         <source>Last frame (Ctrl+End)</source>
-        <translation type="unfinished"></translation>
+        <translation>Último fotograma (Ctrl+End)</translation>
     </message>
     <message>
         <source>frame %1 · %2 / %3</source>
-        <translation type="unfinished"></translation>
+        <translation>fotograma %1 · %2 / %3</translation>
     </message>
     <message>
         <source>frame %1 · %2 / ∞</source>
-        <translation type="unfinished"></translation>
+        <translation>fotograma %1 · %2 / ∞</translation>
     </message>
 </context>
 <context>
@@ -4981,581 +4981,581 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo de reloj de toda la llamada al algoritmo; &quot;Otros&quot; es la parte fuera de las etapas con nombre.</translation>
     </message>
 </context>
 <context>
     <name>lb::Tune</name>
     <message>
         <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: un barrido necesita fotogramas grabados o simulados, no un origen en directo</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs --frames N</source>
-        <translation type="unfinished">%1: un origen ilimitado necesita --frames N</translation>
+        <translation>%1: un origen ilimitado necesita --frames N</translation>
     </message>
     <message>
         <source>%1: no part.json (not the output of sweep --shard)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no hay part.json (no es la salida de sweep --shard)</translation>
     </message>
     <message>
         <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es una parte de barrido (kind &quot;sweep&quot;, shard [I, N], spec)</translation>
     </message>
     <message>
         <source>%1: missing (incomplete sweep part)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: falta (parte de barrido incompleta)</translation>
     </message>
     <message>
         <source>%1: truncated record</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: registro truncado</translation>
     </message>
     <message>
         <source>merge: no sweep parts given</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: no se indicó ninguna parte de barrido</translation>
     </message>
     <message>
         <source>%1 and %2 are parts of different sweeps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 y %2 son partes de barridos distintos</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 is out of range</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el fragmento %2/%3 está fuera de rango</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el fragmento %2/%3 se indicó dos veces</translation>
     </message>
     <message>
         <source>merge: shard %1/%2 of the sweep is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: falta el fragmento %1/%2 del barrido</translation>
     </message>
     <message>
         <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: las opciones del barrido ya no se resuelven igual (cambió el complemento o los parámetros)</translation>
     </message>
     <message>
         <source>merge: combination %1 appears in two parts</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: la combinación %1 aparece en dos partes</translation>
     </message>
     <message>
         <source>merge: the parts hold %1 of %2 combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: las partes contienen %1 de %2 combinaciones</translation>
     </message>
     <message>
         <source>%1: unreadable sweep record near &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: registro de barrido ilegible cerca de &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: un barrido de %2 %3, pero el complemento instalado es %4 %5</translation>
     </message>
     <message>
         <source>--split %1: %2 has %3 frames, too few to split</source>
-        <translation type="unfinished"></translation>
+        <translation>--split %1: %2 tiene %3 fotogramas, demasiado pocos para dividirlo</translation>
     </message>
     <message>
         <source>sweep: give at least one --vary KEY=…</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: indique al menos un --vary KEY=…</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: parámetro desconocido &apos;%2&apos;</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: lista de valores vacía</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: &apos;%2&apos; se varía dos veces</translation>
     </message>
     <message>
         <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: indique --objective (p. ej. objects.accuracy:CLASS); &apos;%1&apos; no nombra ninguna clase</translation>
     </message>
     <message>
         <source>--max-ms must be positive</source>
-        <translation type="unfinished"></translation>
+        <translation>--max-ms debe ser positivo</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
-        <translation type="unfinished">--match-radius debe ser un número positivo de metros</translation>
+        <translation>--match-radius debe ser un número positivo de metros</translation>
     </message>
     <message>
         <source>--split must be a fraction between 0 and 1 (exclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>--split debe ser una fracción entre 0 y 1 (sin incluirlos)</translation>
     </message>
     <message>
         <source>--split and --validate exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--split y --validate se excluyen mutuamente</translation>
     </message>
     <message>
         <source>the number of validated combinations must be at least 1</source>
-        <translation type="unfinished"></translation>
+        <translation>el número de combinaciones validadas debe ser al menos 1</translation>
     </message>
     <message>
         <source>sweep: give at least one SOURCE</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: indique al menos un SOURCE</translation>
     </message>
     <message>
         <source>--shard I/N needs 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard I/N necesita 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard no se admite con --search refine: cada paso de refinamiento depende de todos los resultados anteriores; fragmente una cuadrícula y refine sin fragmentar</translation>
     </message>
     <message>
         <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard no se admite con --validate ni con --split: la validación necesita la mejor de todas las combinaciones; valide el best.yaml combinado con eval</translation>
     </message>
     <message>
         <source>sweep: more than %1 combinations; vary fewer values</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: más de %1 combinaciones; varíe menos valores</translation>
     </message>
     <message>
         <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: el área de trabajo de otro barrido (otras opciones); elimínela o elija otro --out</translation>
     </message>
     <message>
         <source>%1: does not belong to this sweep; remove the work area</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no pertenece a este barrido; elimine el área de trabajo</translation>
     </message>
     <message>
         <source>a range is LO:HI:STEP (three numbers)</source>
-        <translation type="unfinished"></translation>
+        <translation>un rango es LO:HI:STEP (tres números)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; es un parámetro %2: indique una lista de valores, no un rango</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; no es %2</translation>
     </message>
     <message>
         <source>an integer</source>
-        <translation type="unfinished"></translation>
+        <translation>un entero</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>un número</translation>
     </message>
     <message>
         <source>the step must be positive, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>el paso debe ser positivo, no %1</translation>
     </message>
     <message>
         <source>LO is greater than HI</source>
-        <translation type="unfinished"></translation>
+        <translation>LO es mayor que HI</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must stay within [%2, %3]</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; debe quedar dentro de [%2, %3]</translation>
     </message>
     <message>
         <source>%1 values; at most %2 per parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 valores; como máximo %2 por parámetro</translation>
     </message>
     <message>
         <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
-        <translation type="unfinished"></translation>
+        <translation>se esperaba KEY=V1,V2,… o KEY=LO:HI:STEP</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished">parámetro desconocido &apos;%1&apos; (conocidos: %2)</translation>
+        <translation>parámetro desconocido &apos;%1&apos; (conocidos: %2)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; se varía dos veces</translation>
     </message>
     <message>
         <source>empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>lista de valores vacía</translation>
     </message>
     <message>
         <source>empty value in the list</source>
-        <translation type="unfinished"></translation>
+        <translation>valor vacío en la lista</translation>
     </message>
     <message>
         <source>value &apos;%1&apos; given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>el valor &apos;%1&apos; se indicó dos veces</translation>
     </message>
     <message>
         <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
-        <translation type="unfinished"></translation>
+        <translation>--search &apos;%1&apos;: se esperaba grid, random:N (N &gt;= 1, opcionalmente random:N:SEED) o refine</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;: se esperaba points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS u objects.f1:CLASS</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;: &apos;%2&apos; no es una clase de la tabla de clases</translation>
     </message>
 </context>
 <context>
     <name>lb::TunePanel</name>
     <message>
         <source>Apply tuned parameters (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aplicar parámetros ajustados (%1)</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija un complemento en el panel Algoritmo para ajustar sus parámetros.</translation>
     </message>
     <message>
         <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 no es un parámetro del complemento del panel Algoritmo</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija primero un complemento en el panel Algoritmo.</translation>
     </message>
     <message>
         <source>Choose a parameter to vary.</source>
-        <translation type="unfinished"></translation>
+        <translation>Elija un parámetro que variar.</translation>
     </message>
     <message>
         <source>Open a source first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Abra primero un origen.</translation>
     </message>
     <message>
         <source>There is no frame on screen.</source>
-        <translation type="unfinished"></translation>
+        <translation>No hay ningún fotograma en pantalla.</translation>
     </message>
     <message numerus="yes">
         <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Guarde primero las etiquetas: %n fotograma más tiene ediciones sin guardar.</numerusform>
+            <numerusform>Guarde primero las etiquetas: otros %n fotogramas tienen ediciones sin guardar.</numerusform>
         </translation>
     </message>
     <message>
         <source>The session has no labeled frames yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>La sesión aún no tiene fotogramas etiquetados.</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <source>Mean ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Media ms</translation>
     </message>
     <message>
         <source>Note</source>
-        <translation type="unfinished"></translation>
+        <translation>Nota</translation>
     </message>
     <message numerus="yes">
         <source>Running %n combination(s)…</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Ejecutando %n combinación…</numerusform>
+            <numerusform>Ejecutando %n combinaciones…</numerusform>
         </translation>
     </message>
     <message>
         <source>Canceling…</source>
-        <translation type="unfinished"></translation>
+        <translation>Cancelando…</translation>
     </message>
     <message>
         <source>not eligible</source>
-        <translation type="unfinished"></translation>
+        <translation>no apta</translation>
     </message>
     <message>
         <source>best</source>
-        <translation type="unfinished"></translation>
+        <translation>mejor</translation>
     </message>
     <message>
         <source>%1 over two parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 sobre dos parámetros</translation>
     </message>
     <message>
         <source>%1 against %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 frente a %2</translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n combinación en %1 s. Mejor: %2 (%3 %4). Haga clic en un punto o una fila para aplicarla.</numerusform>
+            <numerusform>%n combinaciones en %1 s. Mejor: %2 (%3 %4). Haga clic en un punto o una fila para aplicarla.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n combinación en %1 s; no es apta (objetivo indefinido o por encima del presupuesto de tiempo).</numerusform>
+            <numerusform>%n combinaciones en %1 s; ninguna es apta (objetivo indefinido o por encima del presupuesto de tiempo).</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n combination(s); nothing was applied or written.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Cancelado tras %n combinación; no se aplicó ni se escribió nada.</numerusform>
+            <numerusform>Cancelado tras %n combinaciones; no se aplicó ni se escribió nada.</numerusform>
         </translation>
     </message>
     <message>
         <source>Combination %1 has not finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>La combinación %1 no ha terminado.</translation>
     </message>
     <message>
         <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>El panel Algoritmo muestra un complemento distinto del del barrido (%1).</translation>
     </message>
     <message>
         <source>The Algorithm panel already shows %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>El panel Algoritmo ya muestra %1.</translation>
     </message>
     <message>
         <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
-        <translation type="unfinished"></translation>
+        <translation>Se aplicó %1 (deshaga con Ctrl+Z aquí o con el botón Deshacer).</translation>
     </message>
     <message>
         <source>Run a sweep first: there is no combination to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ejecute primero un barrido: no hay ninguna combinación que guardar.</translation>
     </message>
     <message>
         <source>Saved %1 as %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Se guardó %1 como %2.</translation>
     </message>
     <message>
         <source>Tune</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajuste</translation>
     </message>
     <message>
         <source>&amp;Algorithm</source>
-        <translation type="unfinished">Al&amp;goritmo</translation>
+        <translation>Al&amp;goritmo</translation>
     </message>
     <message>
         <source>&amp;Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ajustar…</translation>
     </message>
     <message>
         <source>Sweep one or two parameters and apply the best combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Barrer uno o dos parámetros y aplicar la mejor combinación</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished">&amp;Edición</translation>
+        <translation>&amp;Edición</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Deshacer</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rehacer</translation>
     </message>
     <message>
         <source>&amp;Vary:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Variar:</translation>
     </message>
     <message>
         <source>&amp;And:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Y:</translation>
     </message>
     <message>
         <source>Points F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1 de puntos</translation>
     </message>
     <message>
         <source>Points IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>IoU de puntos</translation>
     </message>
     <message>
         <source>Objects accuracy TP / (TP + FN + FP)</source>
-        <translation type="unfinished"></translation>
+        <translation>Exactitud de objetos TP / (TP + FN + FP)</translation>
     </message>
     <message>
         <source>Objects F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1 de objetos</translation>
     </message>
     <message>
         <source>of</source>
-        <translation type="unfinished"></translation>
+        <translation>de</translation>
     </message>
     <message>
         <source>&amp;Objective:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Objetivo:</translation>
     </message>
     <message>
         <source>Frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotograma en pantalla</translation>
     </message>
     <message>
         <source>All frames of the source</source>
-        <translation type="unfinished"></translation>
+        <translation>Todos los fotogramas del origen</translation>
     </message>
     <message>
         <source>Labeled frames of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotogramas etiquetados de la sesión</translation>
     </message>
     <message>
         <source>at most </source>
-        <translation type="unfinished"></translation>
+        <translation>como máximo </translation>
     </message>
     <message>
         <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fotogramas leídos del origen (todos los de una grabación hasta este número; un simulador sin número de fotogramas lo necesita)</translation>
     </message>
     <message>
         <source>&amp;Frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fotogramas:</translation>
     </message>
     <message>
         <source>Grid (every combination)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuadrícula (todas las combinaciones)</translation>
     </message>
     <message>
         <source>Refine (grid, then halve the steps around the best)</source>
-        <translation type="unfinished"></translation>
+        <translation>Refinar (cuadrícula y después reducir a la mitad los pasos en torno a la mejor)</translation>
     </message>
     <message>
         <source>no time budget</source>
-        <translation type="unfinished"></translation>
+        <translation>sin presupuesto de tiempo</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Combinations slower than this (mean total per frame) cannot be the best</source>
-        <translation type="unfinished"></translation>
+        <translation>Las combinaciones más lentas que esto (total medio por fotograma) no pueden ser la mejor</translation>
     </message>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Búsqueda:</translation>
     </message>
     <message>
         <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
-        <translation type="unfinished"></translation>
+        <translation>todo (p. ej. channels&gt;=6 o range:0-30)</translation>
     </message>
     <message>
         <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
-        <translation type="unfinished"></translation>
+        <translation>Regiones de interés como en --roi, separadas por espacios (se puntúa su intersección)</translation>
     </message>
     <message>
         <source>&amp;Region:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Región:</translation>
     </message>
     <message>
         <source>&amp;Run Sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ejecutar barrido</translation>
     </message>
     <message>
         <source>Run every combination on the frames (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ejecutar todas las combinaciones sobre los fotogramas (Enter)</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Cancelar</translation>
+        <translation>Cancelar</translation>
     </message>
     <message>
         <source>Stop the sweep; nothing is applied or written (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>Detener el barrido; no se aplica ni se escribe nada (Esc)</translation>
     </message>
     <message>
         <source>%v / %m</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m</translation>
     </message>
     <message>
         <source>Click a point or a cell to apply that combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic en un punto o una celda para aplicar esa combinación</translation>
     </message>
     <message>
         <source>Click a row to apply that combination to the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>Haga clic en una fila para aplicar esa combinación al panel Algoritmo</translation>
     </message>
     <message>
         <source>Save as &amp;Preset…</source>
-        <translation type="unfinished"></translation>
+        <translation>Guardar como &amp;preajuste…</translation>
     </message>
     <message>
         <source>Write the selected combination (else the best) as a preset YAML</source>
-        <translation type="unfinished"></translation>
+        <translation>Escribir la combinación seleccionada (si no, la mejor) como preajuste YAML</translation>
     </message>
     <message>
         <source>Undo %1 (Ctrl+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>Deshacer %1 (Ctrl+Z)</translation>
     </message>
     <message>
         <source>Redo %1 (Ctrl+Shift+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>Rehacer %1 (Ctrl+Shift+Z)</translation>
     </message>
     <message>
         <source>Save preset</source>
-        <translation type="unfinished">Guardar preajuste</translation>
+        <translation>Guardar preajuste</translation>
     </message>
     <message>
         <source>Presets (*.yaml)</source>
-        <translation type="unfinished">Preajustes (*.yaml)</translation>
+        <translation>Preajustes (*.yaml)</translation>
     </message>
     <message>
         <source>%1: a live source can only be tuned on the frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: un origen en directo solo se puede ajustar sobre el fotograma en pantalla</translation>
     </message>
     <message>
         <source>the frame on screen has no labels to score against</source>
-        <translation type="unfinished"></translation>
+        <translation>el fotograma en pantalla no tiene etiquetas con las que puntuar</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs a frame limit</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: un origen ilimitado necesita un límite de fotogramas</translation>
     </message>
 </context>
 <context>
     <name>lb::TuneVaryRow</name>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>Rango</translation>
     </message>
     <message>
         <source>List</source>
-        <translation type="unfinished"></translation>
+        <translation>Lista</translation>
     </message>
     <message>
         <source>A range from low to high (inclusive) in steps, or a list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>Un rango de mínimo a máximo (incluidos) por pasos, o una lista de valores</translation>
     </message>
     <message>
         <source>Lowest value</source>
-        <translation type="unfinished"></translation>
+        <translation>Valor mínimo</translation>
     </message>
     <message>
         <source>Highest value (included when the steps reach it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Valor máximo (incluido cuando los pasos lo alcanzan)</translation>
     </message>
     <message>
         <source>Step between values</source>
-        <translation type="unfinished"></translation>
+        <translation>Paso entre valores</translation>
     </message>
     <message>
         <source>values, comma-separated</source>
-        <translation type="unfinished"></translation>
+        <translation>valores, separados por comas</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>a</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>paso</translation>
     </message>
     <message>
         <source>— none —</source>
-        <translation type="unfinished"></translation>
+        <translation>— ninguno —</translation>
     </message>
     <message numerus="yes">
         <source>%n value(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n valor</numerusform>
+            <numerusform>%n valores</numerusform>
         </translation>
     </message>
 </context>
@@ -5687,11 +5687,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: una calibración VLS-128 necesita 128 entradas bajo lasers:</translation>
     </message>
     <message>
         <source>%1: laser_id %2 is out of range or repeated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: laser_id %2 está fuera de rango o repetido</translation>
     </message>
 </context>
 <context>
@@ -6165,315 +6165,315 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
-        <translation type="unfinished"></translation>
+        <translation>Modelo Velodyne: vlp16, vlp16_hires, hdl32e, vlp32c o vls128 (solo bags).</translation>
     </message>
     <message>
         <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
-        <translation type="unfinished"></translation>
+        <translation>--model: &apos;%1&apos; debe ser vlp16, vlp16_hires, hdl32e, vlp32c o vls128</translation>
     </message>
     <message>
         <source>%1: --shard needs a recording or simulated source, not a live stream</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: --shard necesita una grabación o un origen simulado, no un flujo en directo</translation>
     </message>
     <message>
         <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
-        <translation type="unfinished"></translation>
+        <translation>rendimiento: %1 fotogramas/s, %2 puntos/s (a partir del tiempo de reloj medio de toda la llamada)</translation>
     </message>
     <message>
         <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
-        <translation type="unfinished"></translation>
+        <translation>tiempo de procesador: %1 ms por llamada (media, todos los hilos), %2 x el tiempo de reloj</translation>
     </message>
     <message>
         <source>--messages must be points or packets</source>
-        <translation type="unfinished"></translation>
+        <translation>--messages debe ser points o packets</translation>
     </message>
     <message>
         <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
-        <translation type="unfinished"></translation>
+        <translation>convert: --messages packets necesita una captura pcap como entrada (un bag se convierte como points)</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2: %3 paquetes en %4 mensajes VelodyneScan</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2: %3 fotogramas, %4 puntos (PointCloud2 en /points)</translation>
     </message>
     <message>
         <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Formato de salida: pcd, ply, las, bin, csv, mcap o hdf5 (un archivo OUT.h5).</translation>
     </message>
     <message>
         <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
-        <translation type="unfinished"></translation>
+        <translation>Solo MCAP: points (PointCloud2 por fotograma) o packets (VelodyneScan, solo capturas; su valor predeterminado).</translation>
     </message>
     <message>
         <source>convert: --messages applies to --format mcap only</source>
-        <translation type="unfinished"></translation>
+        <translation>convert: --messages solo se aplica a --format mcap</translation>
     </message>
     <message>
         <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Con --shard: el directorio de la parte para &apos;lidarbench-cli merge&apos;.</translation>
     </message>
     <message>
         <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Escribir los gráficos (tiempos por etapa, TP/FN/FP por fotograma, mapa de objetos) como PNG en DIR; un informe Markdown los incrusta.</translation>
     </message>
     <message>
         <source>Score every class (default: only the classes the plugin declares it predicts).</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntuar todas las clases (valor predeterminado: solo las clases que el complemento declara predecir).</translation>
     </message>
     <message>
         <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
-        <translation type="unfinished"></translation>
+        <translation>eval: --shard I/N y --out DIR van juntos (--out es el directorio de la parte)</translation>
     </message>
     <message>
         <source>Output directory for the merged result (must not exist yet).</source>
-        <translation type="unfinished"></translation>
+        <translation>Directorio de salida para el resultado combinado (no debe existir todavía).</translation>
     </message>
     <message>
         <source>merge: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: --out DIR es obligatorio</translation>
     </message>
     <message>
         <source>%1: already exists; merge writes a new directory</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ya existe; merge escribe un directorio nuevo</translation>
     </message>
     <message>
         <source>merge: %1 is a sweep part, but this build has no sweep support</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 es una parte de barrido, pero esta compilación no admite barridos</translation>
     </message>
     <message>
         <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: tipo desconocido &apos;%2&apos; (eval, run o sweep)</translation>
     </message>
     <message>
         <source>merged %1 %2 parts -&gt; %3</source>
-        <translation type="unfinished"></translation>
+        <translation>combinadas %1 partes de %2 -&gt; %3</translation>
     </message>
     <message>
         <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
-        <translation type="unfinished"></translation>
+        <translation>pcap o mcap (mensajes VelodyneScan, uno por rotación); valor predeterminado según la extensión.</translation>
     </message>
     <message>
         <source>record: --format must be pcap or mcap</source>
-        <translation type="unfinished"></translation>
+        <translation>record: --format debe ser pcap o mcap</translation>
     </message>
     <message>
         <source>%1: no data packets were received</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no se recibió ningún paquete de datos</translation>
     </message>
     <message>
         <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
-        <translation type="unfinished"></translation>
+        <translation>Formato de los fotogramas: pcd (predeterminado), las, bin, csv, ply, pcap (sensores Velodyne), hdf5 (--out es un archivo) o range (imágenes PNG de 16 bits de distancia, intensidad y etiquetas).</translation>
     </message>
     <message>
         <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 o un archivo .yaml de sensor.</translation>
     </message>
     <message>
         <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate: --format debe ser pcd, las, bin, csv, ply, pcap, hdf5 o range</translation>
     </message>
     <message>
         <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard &apos;%1&apos;: se esperaba I/N con 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>ETA %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Tiempo restante %1</translation>
     </message>
     <message>
         <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 combinaciones evaluadas (%3 recuperadas de una ejecución interrumpida), objetivo %4</translation>
     </message>
     <message>
         <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
-        <translation type="unfinished"></translation>
+        <translation>ninguna combinación apta (objetivo indefinido o por encima de --max-ms); no hay best.yaml</translation>
     </message>
     <message>
         <source>best: %1  objective %2  mean %3 ms per frame</source>
-        <translation type="unfinished"></translation>
+        <translation>mejor: %1  objetivo %2  media %3 ms por fotograma</translation>
     </message>
     <message>
         <source>combination</source>
-        <translation type="unfinished"></translation>
+        <translation>combinación</translation>
     </message>
     <message>
         <source>parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>parámetros</translation>
     </message>
     <message>
         <source>train</source>
-        <translation type="unfinished"></translation>
+        <translation>entrenamiento</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>validación</translation>
     </message>
     <message>
         <source>gap</source>
-        <translation type="unfinished"></translation>
+        <translation>diferencia</translation>
     </message>
     <message>
         <source>Train vs validation (%1):</source>
-        <translation type="unfinished"></translation>
+        <translation>Entrenamiento frente a validación (%1):</translation>
     </message>
     <message>
         <source>written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>escrito: %1</translation>
     </message>
     <message>
         <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
-        <translation type="unfinished"></translation>
+        <translation>Variar un parámetro (repetible): KEY=V1,V2,... o KEY=LO:HI:STEP (incluidos los extremos).</translation>
     </message>
     <message>
         <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
-        <translation type="unfinished"></translation>
+        <translation>grid (todas las combinaciones, predeterminado), random:N[:SEED] (N muestras con semilla) o refine (grid y después descenso por coordenadas desde el mejor punto, reduciendo los pasos a la mitad).</translation>
     </message>
     <message>
         <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
-        <translation type="unfinished"></translation>
+        <translation>Qué significa mejor: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) u objects.f1:CLASS.</translation>
     </message>
     <message>
         <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
-        <translation type="unfinished"></translation>
+        <translation>Las combinaciones cuyo tiempo total medio por fotograma supera MS no son aptas.</translation>
     </message>
     <message>
         <source>Use the first N frames of each source.</source>
-        <translation type="unfinished"></translation>
+        <translation>Usar los primeros N fotogramas de cada origen.</translation>
     </message>
     <message>
         <source>Score the best combinations on these held-out sources (all up to the next option).</source>
-        <translation type="unfinished"></translation>
+        <translation>Puntuar las mejores combinaciones sobre estos orígenes reservados (todos hasta la siguiente opción).</translation>
     </message>
     <message>
         <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Entrenar con la primera fracción F de los fotogramas de cada origen y validar con el resto.</translation>
     </message>
     <message>
         <source>How many of the best combinations to validate (default 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Cuántas de las mejores combinaciones validar (valor predeterminado 5).</translation>
     </message>
     <message>
         <source>Run only the I-th of N disjoint parts of the combinations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ejecutar solo la I-ésima de N partes disjuntas de las combinaciones.</translation>
     </message>
     <message>
         <source>Worker threads (default: all cores).</source>
-        <translation type="unfinished"></translation>
+        <translation>Hilos de trabajo (valor predeterminado: todos los núcleos).</translation>
     </message>
     <message>
         <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
-        <translation type="unfinished"></translation>
+        <translation>No permitir que los complementos reutilicen etapas sin cambios entre combinaciones (para mediciones).</translation>
     </message>
     <message>
         <source>Output directory.</source>
-        <translation type="unfinished"></translation>
+        <translation>Directorio de salida.</translation>
     </message>
     <message>
         <source>Print a JSON summary on standard output.</source>
-        <translation type="unfinished"></translation>
+        <translation>Imprimir un resumen JSON en la salida estándar.</translation>
     </message>
     <message>
         <source>sweep: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: --out DIR es obligatorio</translation>
     </message>
     <message>
         <source>sweep: plots skipped (this build has no offscreen renderer)</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: se omiten los gráficos (esta compilación no tiene renderizador fuera de pantalla)</translation>
     </message>
     <message>
         <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eval --plots necesita el renderizador fuera de pantalla (esta compilación tiene LB_BUILD_RENDER=OFF)</translation>
     </message>
     <message>
         <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation type="unfinished"></translation>
+        <translation>SOURCE es un archivo (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), la raíz de un conjunto de datos, un bag de ROS 2 (bag:PATH[?topic=NAME&amp;...], una carpeta de bag, .db3 o .mcap), udp://ADDR:PORT o sim:NAME[?key=value&amp;...].</translation>
     </message>
     <message>
         <source>%1: malformed frame evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: evaluación de fotograma mal formada</translation>
     </message>
     <message>
         <source>%1: a frame evaluation has no frame index</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: una evaluación de fotograma no tiene índice de fotograma</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 y %2 se puntuaron con tablas de clases distintas (classes.yaml)</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 y %2 se escribieron con tablas de clases distintas (classes.yaml)</translation>
     </message>
     <message>
         <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 está en dos partes (%2 y %3); las partes de run contienen fotogramas disjuntos</translation>
     </message>
     <message>
         <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: es un directorio; --format hdf5 escribe un solo archivo (p. ej. out.h5)</translation>
     </message>
     <message>
         <source>%1: timing state lacks &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: al estado de tiempos le falta &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: &apos;shard&apos; debe ser [I, N] con 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard: &apos;%1&apos; debe ser I/N con 0 &lt;= I &lt; N (la I-ésima de N partes, contando desde 0)</translation>
     </message>
     <message>
         <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Procesar solo la parte I de N (empezando en 0; bloques contiguos de fotogramas) y escribir un directorio de parte para &apos;lidarbench-cli merge&apos;.</translation>
     </message>
     <message>
         <source>%1: not a JSON object (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es un objeto JSON (%2)</translation>
     </message>
     <message>
         <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: no es un directorio de parte (no hay part.json; escriba las partes con --shard I/N)</translation>
     </message>
     <message>
         <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 es una parte de &apos;%2&apos; pero %3 es una parte de &apos;%4&apos;; combine partes de una misma orden</translation>
     </message>
     <message>
         <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 es el fragmento %2 pero %3 es el fragmento %4; las partes de una misma orden comparten N</translation>
     </message>
     <message>
         <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 y %2 son partes de órdenes distintas (&apos;%3&apos; difiere)</translation>
     </message>
     <message>
         <source>%1/part.json: its frame range is not that of shard %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: su rango de fotogramas no es el del fragmento %2</translation>
     </message>
     <message>
         <source>merge: shard %1 is given twice (%2 and %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: el fragmento %1 se indicó dos veces (%2 y %3)</translation>
     </message>
     <message>
         <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: faltan los fragmentos %1; merge necesita las %2 partes de la orden</translation>
     </message>
     <message>
         <source>%1: a timing stage has no id</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: una etapa de tiempos no tiene id</translation>
     </message>
     <message>
         <source>%1: stage point counts must be [stage, points] pairs</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: los recuentos de puntos por etapa deben ser pares [stage, points]</translation>
     </message>
     <message>
         <source>%1: the part was made by %2 %3 but this installation has version %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: la parte la creó %2 %3, pero esta instalación tiene la versión %4</translation>
     </message>
 </context>
 <context>
@@ -6516,15 +6516,15 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustar umbrales: puntuar todas las combinaciones de los parámetros variados como eval y elegir la mejor.</translation>
     </message>
     <message>
         <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Describir un origen: temas, tipos, número de mensajes y duración de un bag; fotogramas, frecuencia y contadores de cualquier otro.</translation>
     </message>
     <message>
         <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
-        <translation type="unfinished"></translation>
+        <translation>Combinar los directorios de parte de un eval, run o sweep fragmentado (--shard I/N) en un solo resultado.</translation>
     </message>
 </context>
 <context>
@@ -6658,19 +6658,19 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Labels: class (ground truth)</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiquetas: clase (referencia)</translation>
     </message>
     <message>
         <source>Labels: class (from the file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Etiquetas: clase (del archivo)</translation>
     </message>
     <message>
         <source>Algorithm output: predicted class</source>
-        <translation type="unfinished"></translation>
+        <translation>Salida del algoritmo: clase predicha</translation>
     </message>
     <message>
         <source>Errors: algorithm output vs labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Errores: salida del algoritmo frente a etiquetas</translation>
     </message>
 </context>
 </TS>

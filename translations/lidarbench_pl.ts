@@ -44,14 +44,14 @@
     </message>
     <message>
         <source>Reset to Defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>Przywróć domyślne</translation>
     </message>
     <message numerus="yes">
         <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n parametr różni się od wartości domyślnych wtyczki (oznaczony ●)</numerusform>
+            <numerusform>%n parametry różnią się od wartości domyślnych wtyczki (oznaczone ●)</numerusform>
+            <numerusform>%n parametrów różni się od wartości domyślnych wtyczki (oznaczonych ●)</numerusform>
         </translation>
     </message>
 </context>
@@ -101,207 +101,207 @@
     <name>lb::Bag</name>
     <message>
         <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ani plik rosbag2 sqlite3, ani plik MCAP</translation>
     </message>
     <message>
         <source>%1: mixes sqlite3 and MCAP files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: zawiera jednocześnie pliki sqlite3 i MCAP</translation>
     </message>
     <message>
         <source>%1: no rosbag2_bagfile_information</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak rosbag2_bagfile_information</translation>
     </message>
     <message>
         <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: skompresowane bagi rosbag2 (%2) nie są obsługiwane; najpierw zdekompresuj je poleceniem &apos;ros2 bag convert&apos;</translation>
     </message>
     <message>
         <source>%1: lists no bag files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie wymienia żadnych plików bag</translation>
     </message>
     <message>
         <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak pliku bag %2 (wymienionego w metadata.yaml)</translation>
     </message>
     <message>
         <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: w tym folderze nie ma pliku metadata.yaml, .db3 ani .mcap</translation>
     </message>
     <message>
         <source>%1: interpolation must be sequence or driver</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: interpolation musi mieć wartość sequence lub driver</translation>
     </message>
     <message>
         <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nieznany klucz &apos;%2&apos; (oczekiwano topic, model, return, calibration, interpolation)</translation>
     </message>
     <message>
         <source>%1: no topic %2 (topics: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak tematu %2 (tematy: %3)</translation>
     </message>
     <message>
         <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2 ma typ %3, który nie jest obsługiwany (%4, %5 lub %6)</translation>
     </message>
     <message>
         <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak tematu z chmurą punktów lub pakietami Velodyne (tematy: %2)</translation>
     </message>
     <message>
         <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kilka czytelnych tematów, wybierz jeden za pomocą bag:PATH?topic=NAME: %2</translation>
     </message>
     <message>
         <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2 jest serializowany jako &apos;%3&apos;; obsługiwany jest tylko cdr</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2, wiadomość %3: %4</translation>
     </message>
     <message>
         <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2 nie ma znaczników czasu pakietów ani nagłówków; czasy klatek to czasy odbioru zapisane w bagu</translation>
     </message>
     <message>
         <source>%1: topic %2: frame %3 could not be decoded again</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2: nie udało się ponownie zdekodować klatki %3</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2, wiadomość %3 nie ma znacznika czasu w nagłówku; używany jest czas odbioru zapisany w bagu</translation>
     </message>
     <message>
         <source>%1: topic %2 has %3 frames; there is no frame %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: temat %2 ma klatek: %3; nie ma klatki %4</translation>
     </message>
     <message>
         <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak pakietów danych Velodyne (port UDP 2368, 1206 bajtów)</translation>
     </message>
     <message>
         <source>CDR message of %1 bytes has no encapsulation header</source>
-        <translation type="unfinished"></translation>
+        <translation>Wiadomość CDR o rozmiarze %1 bajtów nie ma nagłówka enkapsulacji</translation>
     </message>
     <message>
         <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
-        <translation type="unfinished"></translation>
+        <translation>nieobsługiwana enkapsulacja CDR %1 %2 (tylko XCDR1 little/big endian: 00 01 / 00 00)</translation>
     </message>
     <message>
         <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
-        <translation type="unfinished"></translation>
+        <translation>CDR %1 o rozmiarze %2 bajtów pod przesunięciem %3 wykracza poza koniec %4-bajtowej wiadomości</translation>
     </message>
     <message>
         <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
-        <translation type="unfinished"></translation>
+        <translation>długość sekwencji CDR %1 pod przesunięciem %2 wymaga co najmniej %3 bajtów, a pozostało %4</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished">%1: %2</translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>implausible uncompressed size %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nieprawdopodobny rozmiar po dekompresji: %1</translation>
     </message>
     <message>
         <source>uncompressed chunk of %1 bytes claims %2</source>
-        <translation type="unfinished"></translation>
+        <translation>nieskompresowany fragment o rozmiarze %1 bajtów deklaruje %2</translation>
     </message>
     <message>
         <source>corrupt zstd chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>uszkodzony fragment zstd (%1)</translation>
     </message>
     <message>
         <source>zstd chunk inflates to %1 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>fragment zstd po dekompresji ma %1 bajtów, a nie %2</translation>
     </message>
     <message>
         <source>corrupt lz4 chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>uszkodzony fragment lz4 (%1)</translation>
     </message>
     <message>
         <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
-        <translation type="unfinished"></translation>
+        <translation>fragment lz4 po dekompresji ma %1 bajtów, a nie %2 (obcięty?)</translation>
     </message>
     <message>
         <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
-        <translation type="unfinished"></translation>
+        <translation>nieobsługiwana kompresja fragmentów &apos;%1&apos; (none, zstd lub lz4)</translation>
     </message>
     <message>
         <source>zstd compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>kompresja zstd nie powiodła się (%1)</translation>
     </message>
     <message>
         <source>lz4 compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>kompresja lz4 nie powiodła się (%1)</translation>
     </message>
     <message>
         <source>%1: field of %2 bytes runs past the record&apos;s end</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: pole o rozmiarze %2 bajtów wykracza poza koniec rekordu</translation>
     </message>
     <message>
         <source>%1: corrupt MCAP at offset %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: uszkodzony plik MCAP pod przesunięciem %2: %3</translation>
     </message>
     <message>
         <source>%1: message on unknown channel %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: wiadomość na nieznanym kanale %2</translation>
     </message>
     <message>
         <source>%1: cannot open</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie można otworzyć</translation>
     </message>
     <message>
         <source>%1: write failed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: zapis nie powiódł się</translation>
     </message>
     <message>
         <source>%1: cannot create</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie można utworzyć</translation>
     </message>
     <message>
         <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: pakiet VelodyneScan musi mieć 1206 bajtów, a nie %2</translation>
     </message>
     <message>
         <source>%1: cannot rename into place (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie można przenieść pliku na miejsce docelowe (%2)</translation>
     </message>
     <message>
         <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>dane PointCloud2 mają %1 bajtów, mniej niż row_step × height = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>row_step %1 w PointCloud2 jest mniejszy niż width × point_step = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
-        <translation type="unfinished"></translation>
+        <translation>pole &apos;%1&apos; w PointCloud2 ma nieznany typ danych %2</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
-        <translation type="unfinished"></translation>
+        <translation>pole &apos;%1&apos; w PointCloud2 (przesunięcie %2) nie mieści się w point_step %3</translation>
     </message>
     <message>
         <source>PointCloud2 has no x, y and z fields</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 nie ma pól x, y i z</translation>
     </message>
     <message>
         <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: to nie jest czytelny plik rosbag2 sqlite3 (%2)</translation>
     </message>
     <message>
         <source>%1: no such bag file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie ma takiego pliku bag</translation>
     </message>
     <message>
         <source>%1: message row %2 has disappeared</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: wiersz wiadomości %2 zniknął</translation>
     </message>
     <message>
         <source>%1: cannot open as sqlite3 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie można otworzyć jako sqlite3 (%2)</translation>
     </message>
 </context>
 <context>
@@ -347,14 +347,14 @@
     <name>lb::Capabilities</name>
     <message>
         <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, klatka %2: brak pola ring, a punkty nie pochodzą z obrotowego czujnika w początku układu (%3): %4 wymaga pierścieni poszczególnych laserów</translation>
     </message>
 </context>
 <context>
     <name>lb::ChartView</name>
     <message>
         <source>Open in Window</source>
-        <translation type="unfinished"></translation>
+        <translation>Otwórz w oknie</translation>
     </message>
 </context>
 <context>
@@ -549,15 +549,15 @@
     </message>
     <message>
         <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation type="unfinished">%1: klatka %2 nie ma etykiet (labels/%3.label lub objects/%3.yaml)</translation>
+        <translation>%1: klatka %2 nie ma etykiet (labels/%3.label lub objects/%3.yaml)</translation>
     </message>
     <message>
         <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation type="unfinished">%1: klatka %2 nie ma etykiet; podaj --labels DIR (katalog główny etykietowanego zbioru danych)</translation>
+        <translation>%1: klatka %2 nie ma etykiet; podaj --labels DIR (katalog główny etykietowanego zbioru danych)</translation>
     </message>
     <message>
         <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: przewiduje klasę &apos;%2&apos;, której brak w tabeli klas</translation>
     </message>
 </context>
 <context>
@@ -712,15 +712,15 @@
     </message>
     <message>
         <source>(the classes the plugin predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>(klasy przewidywane przez wtyczkę)</translation>
     </message>
     <message>
         <source>Classes scored</source>
-        <translation type="unfinished"></translation>
+        <translation>Oceniane klasy</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished">Wykresy</translation>
+        <translation>Wykresy</translation>
     </message>
 </context>
 <context>
@@ -747,7 +747,7 @@
     </message>
     <message>
         <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: to nie jest plik, który LidarBench potrafi otworzyć (chmury punktów: pcd, ply, las, csv/xyz/txt, KITTI bin; nagrania: pcap; bagi ROS 2: db3, mcap lub ich folder; foldery zbiorów danych; pliki sesji)</translation>
     </message>
 </context>
 <context>
@@ -798,7 +798,7 @@
     </message>
     <message>
         <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
-        <translation type="unfinished"></translation>
+        <translation>nieznany format &apos;%1&apos; (oczekiwano pcd, ply, las, bin, csv, pcap lub hdf5)</translation>
     </message>
 </context>
 <context>
@@ -832,11 +832,11 @@
     </message>
     <message>
         <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
-        <translation type="unfinished"></translation>
+        <translation>punkt ma pierścień %1: metoda iloczynów skalarnych obsługuje najwyżej %2 pierścieni</translation>
     </message>
     <message>
         <source>no point of the frame has a ring number</source>
-        <translation type="unfinished"></translation>
+        <translation>żaden punkt klatki nie ma numeru pierścienia</translation>
     </message>
 </context>
 <context>
@@ -858,165 +858,165 @@
     <name>lb::GroundPlaneRansac</name>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">klatka zawiera współrzędne NaN lub nieskończone</translation>
+        <translation>klatka zawiera współrzędne NaN lub nieskończone</translation>
     </message>
     <message>
         <source>fewer than 3 points with a return: no plane can be fitted</source>
-        <translation type="unfinished"></translation>
+        <translation>mniej niż 3 punkty z odbiciem: nie można dopasować płaszczyzny</translation>
     </message>
     <message>
         <source>no ground plane: every sample was collinear or outside the axis constraint</source>
-        <translation type="unfinished"></translation>
+        <translation>brak płaszczyzny gruntu: każda próbka była współliniowa lub nie spełniała ograniczenia osi</translation>
     </message>
 </context>
 <context>
     <name>lb::GroundZones</name>
     <message>
         <source>empty frame</source>
-        <translation type="unfinished">pusta klatka</translation>
+        <translation>pusta klatka</translation>
     </message>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">klatka zawiera współrzędne NaN lub nieskończone</translation>
+        <translation>klatka zawiera współrzędne NaN lub nieskończone</translation>
     </message>
     <message>
         <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
-        <translation type="unfinished"></translation>
+        <translation>ground.zones: strefy wymagają min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</translation>
     </message>
     <message>
         <source>no point lies between min_range and max_range of the sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>żaden punkt nie leży między min_range a max_range czujnika</translation>
     </message>
 </context>
 <context>
     <name>lb::Hdf5</name>
     <message>
         <source>missing dataset &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>brak zbioru danych &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a dataset (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; nie jest zbiorem danych (%2)</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be %2, not %3</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;%1&apos; musi być typu %2, a nie %3</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;%1&apos; musi być jednowymiarowy</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;%1&apos; deklaruje %2 wartości (najwyżej %3)</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;%1&apos; ma %2 wartości dla %3 punktów</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;%1&apos; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można odczytać zbioru danych &apos;%1&apos; (%2)</translation>
     </message>
     <message>
         <source>&apos;objects&apos; is not a dataset</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;objects&apos; nie jest zbiorem danych</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;objects&apos; musi mieć typ złożony {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;objects&apos; musi być jednowymiarowy</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>zbiór danych &apos;objects&apos; jest za długi</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;objects&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można odczytać zbioru danych &apos;objects&apos;</translation>
     </message>
     <message>
         <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
-        <translation type="unfinished"></translation>
+        <translation>atrybut &apos;%1&apos; musi mieć postać [x, y, z, roll, pitch, yaw]</translation>
     </message>
     <message>
         <source>%1: group %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: grupa %2: %3</translation>
     </message>
     <message>
         <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
-        <translation type="unfinished"></translation>
+        <translation>atrybut &apos;format&apos; ma wartość &apos;%1&apos;, a nie lidarbench-hdf5</translation>
     </message>
     <message>
         <source>format_version %1 is not supported (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>format_version %1 nie jest obsługiwana (obsługiwana: 1)</translation>
     </message>
     <message>
         <source>missing group /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>brak grupy /frames</translation>
     </message>
     <message>
         <source>/frames is not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>/frames nie jest grupą</translation>
     </message>
     <message>
         <source>cannot list /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można wyświetlić zawartości /frames</translation>
     </message>
     <message>
         <source>not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>to nie jest grupa</translation>
     </message>
     <message>
         <source>attribute &apos;origin&apos; must be [x, y, z]</source>
-        <translation type="unfinished"></translation>
+        <translation>atrybut &apos;origin&apos; musi mieć postać [x, y, z]</translation>
     </message>
     <message>
         <source>not an HDF5 file</source>
-        <translation type="unfinished"></translation>
+        <translation>to nie jest plik HDF5</translation>
     </message>
     <message>
         <source>cannot open as HDF5 (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można otworzyć jako HDF5 (%1)</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
-        <translation type="unfinished">%1: klatka %2 nie istnieje (klatek: %3)</translation>
+        <translation>%1: klatka %2 nie istnieje (klatek: %3)</translation>
     </message>
     <message>
         <source>%1: the deflate level must be 0–9</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: poziom deflate musi wynosić 0–9</translation>
     </message>
     <message>
         <source>this HDF5 library has no deflate filter</source>
-        <translation type="unfinished"></translation>
+        <translation>ta biblioteka HDF5 nie ma filtra deflate</translation>
     </message>
     <message>
         <source>cannot create the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można utworzyć pliku (%1)</translation>
     </message>
     <message>
         <source>cannot create group /frames (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można utworzyć grupy /frames (%1)</translation>
     </message>
     <message>
         <source>%1: group %2: %3 labels for %4 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: grupa %2: %3 etykiet dla %4 punktów</translation>
     </message>
     <message>
         <source>cannot create the group (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można utworzyć grupy (%1)</translation>
     </message>
     <message>
         <source>cannot write dataset &apos;objects&apos; (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można zapisać zbioru danych &apos;objects&apos; (%1)</translation>
     </message>
     <message>
         <source>cannot write the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>nie można zapisać pliku (%1)</translation>
     </message>
 </context>
 <context>
@@ -1082,7 +1082,7 @@
     </message>
     <message>
         <source>%1: read error after %2 of %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: błąd odczytu po %2 z %3 punktów</translation>
     </message>
 </context>
 <context>
@@ -1355,11 +1355,11 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Playback paused while labeling</source>
-        <translation type="unfinished"></translation>
+        <translation>Odtwarzanie wstrzymane na czas etykietowania</translation>
     </message>
     <message>
         <source>%1 (%2 % of the frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2 % klatki)</translation>
     </message>
 </context>
 <context>
@@ -1449,43 +1449,43 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message numerus="yes">
         <source>Erase %Ln point(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Wymaż %Ln punkt</numerusform>
+            <numerusform>Wymaż %Ln punkty</numerusform>
+            <numerusform>Wymaż %Ln punktów</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Label %Ln point(s) as %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Etykietuj %Ln punkt jako %1</numerusform>
+            <numerusform>Etykietuj %Ln punkty jako %1</numerusform>
+            <numerusform>Etykietuj %Ln punktów jako %1</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Change %Ln point label(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Zmień %Ln etykietę punktu</numerusform>
+            <numerusform>Zmień %Ln etykiety punktów</numerusform>
+            <numerusform>Zmień %Ln etykiet punktów</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Create %1 object %2 (%Ln point(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Utwórz obiekt %2 klasy %1 (%Ln punkt)</numerusform>
+            <numerusform>Utwórz obiekt %2 klasy %1 (%Ln punkty)</numerusform>
+            <numerusform>Utwórz obiekt %2 klasy %1 (%Ln punktów)</numerusform>
         </translation>
     </message>
     <message>
         <source>Delete %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Usuń obiekt %2 klasy %1</translation>
     </message>
     <message>
         <source>Edit %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Edytuj obiekt %2 klasy %1</translation>
     </message>
 </context>
 <context>
@@ -1989,30 +1989,30 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>&amp;Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Komunikaty…</translation>
     </message>
     <message>
         <source>%1[*] – LidarBench</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] – LidarBench</translation>
     </message>
 </context>
 <context>
     <name>lb::MessagePanel</name>
     <message>
         <source>All Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>Wszystkie komunikaty…</translation>
     </message>
     <message>
         <source>Dismiss</source>
-        <translation type="unfinished"></translation>
+        <translation>Odrzuć</translation>
     </message>
     <message>
         <source>Messages</source>
-        <translation type="unfinished"></translation>
+        <translation>Komunikaty</translation>
     </message>
     <message>
         <source>No messages in this session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Brak komunikatów w tej sesji.</translation>
     </message>
 </context>
 <context>
@@ -2669,294 +2669,294 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
-        <translation type="unfinished"></translation>
+        <translation>Górna granica liczby losowanych hipotez (łącznie z losowaniami współliniowymi); adaptacyjne zatrzymanie zwykle kończy próbkowanie znacznie wcześniej (wartość skalarna ransac_iterations).</translation>
     </message>
     <message>
         <source>Confidence</source>
-        <translation type="unfinished"></translation>
+        <translation>Ufność</translation>
     </message>
     <message>
         <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
-        <translation type="unfinished"></translation>
+        <translation>Próbkowanie kończy się, gdy prawdopodobieństwo wylosowania co najmniej jednej próbki złożonej wyłącznie z inlierów osiągnie tę wartość (dla najlepszego dotychczasowego udziału inlierów): log(1 - confidence) / log(1 - w^3) hipotez.</translation>
     </message>
     <message>
         <source>Scoring points</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkty oceniania</translation>
     </message>
     <message>
         <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hipotezy są oceniane na tylu losowo wybranych punktach (0 = wszystkie); końcowe inliery i ponowne dopasowanie metodą najmniejszych kwadratów korzystają ze wszystkich punktów. 20000 utrzymuje niski koszt iteracji dla klatki o 240 tys. punktów; na crane_yard wynik jest taki sam jak przy ocenie wszystkich punktów.</translation>
     </message>
     <message>
         <source>Sensor height</source>
-        <translation type="unfinished"></translation>
+        <translation>Wysokość czujnika</translation>
     </message>
     <message>
         <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wysokość czujnika nad gruntem; 0 oznacza oszacowanie jej na podstawie klatki (płaszczyzna poziomowania).</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished">Czujnik</translation>
+        <translation>Czujnik</translation>
     </message>
     <message>
         <source>Level on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Poziomowanie na płaszczyźnie gruntu</translation>
     </message>
     <message>
         <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
-        <translation type="unfinished"></translation>
+        <translation>Szacuje orientację gruntu na podstawie najniższych punktów w pobliżu czujnika i pracuje w tym układzie, dzięki czemu pochylone czujniki (crane_yard tilt 20) widzą poziome strefy.</translation>
     </message>
     <message>
         <source>Maximum tilt</source>
-        <translation type="unfinished"></translation>
+        <translation>Maksymalne nachylenie</translation>
     </message>
     <message>
         <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>Płaszczyzna poziomowania nachylona bardziej niż ta wartość jest uznawana za niewiarygodną; używany jest układ czujnika bez zmian.</translation>
     </message>
     <message>
         <source>Minimum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Minimalny zasięg</translation>
     </message>
     <message>
         <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkty bliższe niż ta wartość (oraz punkty bez odbicia w początku układu) pozostają bez etykiety.</translation>
     </message>
     <message>
         <source>Zones</source>
-        <translation type="unfinished"></translation>
+        <translation>Strefy</translation>
     </message>
     <message>
         <source>Maximum range</source>
-        <translation type="unfinished"></translation>
+        <translation>Maksymalny zasięg</translation>
     </message>
     <message>
         <source>Outer radius of the last zone; farther points are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zewnętrzny promień ostatniej strefy; dalsze punkty pozostają bez etykiety.</translation>
     </message>
     <message>
         <source>Zone 1 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Początek strefy 1</translation>
     </message>
     <message>
         <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wewnętrzny promień strefy 1 (strefa 0 zaczyna się od min_range).</translation>
     </message>
     <message>
         <source>Zone 2 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Początek strefy 2</translation>
     </message>
     <message>
         <source>Inner radius of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wewnętrzny promień strefy 2.</translation>
     </message>
     <message>
         <source>Zone 3 start</source>
-        <translation type="unfinished"></translation>
+        <translation>Początek strefy 3</translation>
     </message>
     <message>
         <source>Inner radius of zone 3 (it runs to max_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wewnętrzny promień strefy 3 (sięga ona do max_range).</translation>
     </message>
     <message>
         <source>Rings in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Pierścienie w strefie 0</translation>
     </message>
     <message>
         <source>Radial divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały promieniowe strefy 0.</translation>
     </message>
     <message>
         <source>Sectors in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektory w strefie 0</translation>
     </message>
     <message>
         <source>Angular divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały kątowe strefy 0.</translation>
     </message>
     <message>
         <source>Rings in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Pierścienie w strefie 1</translation>
     </message>
     <message>
         <source>Radial divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały promieniowe strefy 1.</translation>
     </message>
     <message>
         <source>Sectors in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektory w strefie 1</translation>
     </message>
     <message>
         <source>Angular divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały kątowe strefy 1.</translation>
     </message>
     <message>
         <source>Rings in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Pierścienie w strefie 2</translation>
     </message>
     <message>
         <source>Radial divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały promieniowe strefy 2.</translation>
     </message>
     <message>
         <source>Sectors in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektory w strefie 2</translation>
     </message>
     <message>
         <source>Angular divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały kątowe strefy 2.</translation>
     </message>
     <message>
         <source>Rings in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Pierścienie w strefie 3</translation>
     </message>
     <message>
         <source>Radial divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały promieniowe strefy 3.</translation>
     </message>
     <message>
         <source>Sectors in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>Sektory w strefie 3</translation>
     </message>
     <message>
         <source>Angular divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Podziały kątowe strefy 3.</translation>
     </message>
     <message>
         <source>Lowest points</source>
-        <translation type="unfinished"></translation>
+        <translation>Najniższe punkty</translation>
     </message>
     <message>
         <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Liczba najniższych punktów obszaru, których średnia wysokość (reprezentant najniższych punktów) wyznacza punkty startowe.</translation>
     </message>
     <message>
         <source>Plane fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopasowanie płaszczyzny</translation>
     </message>
     <message>
         <source>Seed height</source>
-        <translation type="unfinished"></translation>
+        <translation>Wysokość punktów startowych</translation>
     </message>
     <message>
         <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkty startowe to punkty obszaru leżące poniżej reprezentanta najniższych punktów powiększonego o tę wartość.</translation>
     </message>
     <message>
         <source>Ground distance</source>
-        <translation type="unfinished"></translation>
+        <translation>Odległość od gruntu</translation>
     </message>
     <message>
         <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkt w tej odległości od płaszczyzny swojego obszaru (powyżej lub do 0.5 m poniżej) jest gruntem. Domyślnie 0.07 m, zmierzone na sim:crane_yard (ziarna 1, 2): 0.125 (wartość Patchwork dla KITTI) obejmuje podstawy ścian i ludzi widzianych przez czujnik na wysokości 0.44 m (precyzja 0.97), a 0.05 obniża czułość na terenie z liniami energetycznymi (VLP-16).</translation>
     </message>
     <message>
         <source>Plane refits</source>
-        <translation type="unfinished"></translation>
+        <translation>Ponowne dopasowania płaszczyzny</translation>
     </message>
     <message>
         <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
-        <translation type="unfinished"></translation>
+        <translation>Liczba dopasowań płaszczyzny PCA na obszar, każde na punktach w odległości do th_dist od poprzedniej płaszczyzny.</translation>
     </message>
     <message>
         <source>Minimum points</source>
-        <translation type="unfinished"></translation>
+        <translation>Minimalna liczba punktów</translation>
     </message>
     <message>
         <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Obszar z mniejszą liczbą punktów nie dopasowuje własnej płaszczyzny i przejmuje płaszczyznę leżącego wewnątrz niego obszaru gruntu.</translation>
     </message>
     <message>
         <source>Maximum slope</source>
-        <translation type="unfinished"></translation>
+        <translation>Maksymalne nachylenie</translation>
     </message>
     <message>
         <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
-        <translation type="unfinished"></translation>
+        <translation>Poziomość: płaszczyzna obszaru odchylona od wypoziomowanego kierunku pionowego o więcej niż ta wartość nie jest gruntem (ściany, boki pojazdów).</translation>
     </message>
     <message>
         <source>Checks</source>
-        <translation type="unfinished"></translation>
+        <translation>Kontrole</translation>
     </message>
     <message>
         <source>Elevation margin</source>
-        <translation type="unfinished"></translation>
+        <translation>Margines wysokości</translation>
     </message>
     <message>
         <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Obszar jest gruntem tylko wtedy, gdy jego wysokość jest poniżej typowej wysokości gruntu w jego pierścieniu (mediana poziomych obszarów klatki + 3 odporne sigma, co najmniej ten margines), gdy przedłuża wewnętrzny grunt w granicach step_tolerance (wzniesienie) lub gdy jest bardziej płaski niż mediana obszarów gruntu w strefie i nie ma nad nim żadnego obiektu.</translation>
     </message>
     <message>
         <source>Step tolerance</source>
-        <translation type="unfinished"></translation>
+        <translation>Tolerancja uskoku</translation>
     </message>
     <message>
         <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
-        <translation type="unfinished"></translation>
+        <translation>Płaszczyzna obszaru musi przedłużać grunt obszaru leżącego wewnątrz niego: wysokość jej podparcia może różnić się od wysokości wewnętrznego obszaru gruntu o tyle ...</translation>
     </message>
     <message>
         <source>Grade allowance</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopuszczalna zmiana spadku</translation>
     </message>
     <message>
         <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
-        <translation type="unfinished"></translation>
+        <translation>... plus tyle na każdy metr między oboma obszarami (najwyżej 10 m odległości): zmiana spadku, jaką może mieć teren. Zmierzone na sim:powerline (pojazd z VLP-16): 0.15 obniża czułość o 0.02 na wzniesieniach.</translation>
     </message>
     <message>
         <source>Object share above an arc</source>
-        <translation type="unfinished"></translation>
+        <translation>Udział obiektów nad łukiem</translation>
     </message>
     <message>
         <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
-        <translation type="unfinished"></translation>
+        <translation>Obszar zawierający pojedynczy łuk skanu (bez własnej płaszczyzny) jest gruntem tylko wtedy, gdy co najwyżej taki udział jego punktów leży wyraźnie (0.3 m) nad łukiem: większy udział oznacza, że łuk jest podstawą ściany lub obiektu.</translation>
     </message>
     <message>
         <source>Reflection depth</source>
-        <translation type="unfinished"></translation>
+        <translation>Głębokość odbić</translation>
     </message>
     <message>
         <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkty strefy 0 leżące pod gruntem głębiej niż ta wartość (odbicia wielodrogowe) otrzymują etykietę szumu.</translation>
     </message>
     <message>
         <source>Noise</source>
-        <translation type="unfinished"></translation>
+        <translation>Szum</translation>
     </message>
 </context>
 <context>
     <name>lb::ParameterRow</name>
     <message>
         <source>Actions for this parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>Akcje dla tego parametru</translation>
     </message>
     <message>
         <source>Reset to Default</source>
-        <translation type="unfinished"></translation>
+        <translation>Przywróć domyślną</translation>
     </message>
     <message>
         <source>Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>Dostrój…</translation>
     </message>
     <message>
         <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 jest poza zakresem od %3 do %4%5; wartość pozostaje równa %6</translation>
     </message>
     <message>
         <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>, symbol w artykule: &lt;i&gt;%1&lt;/i&gt;</translation>
     </message>
     <message>
         <source>Range %1 to %2%3, step %4; default %5</source>
-        <translation type="unfinished"></translation>
+        <translation>Zakres od %1 do %2%3, krok %4; domyślnie %5</translation>
     </message>
     <message>
         <source>The slider moves on a log scale.</source>
-        <translation type="unfinished"></translation>
+        <translation>Suwak działa w skali logarytmicznej.</translation>
     </message>
     <message>
         <source>Arrow keys and the wheel on the slider move one step.</source>
-        <translation type="unfinished"></translation>
+        <translation>Klawisze strzałek i kółko myszy na suwaku przesuwają o jeden krok.</translation>
     </message>
 </context>
 <context>
@@ -3161,39 +3161,39 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <name>lb::PlaybackController</name>
     <message>
         <source>&amp;Play / Pause</source>
-        <translation type="unfinished">&amp;Odtwórz / wstrzymaj</translation>
+        <translation>&amp;Odtwórz / wstrzymaj</translation>
     </message>
     <message>
         <source>&amp;Next Frame</source>
-        <translation type="unfinished">&amp;Następna klatka</translation>
+        <translation>&amp;Następna klatka</translation>
     </message>
     <message>
         <source>Ctrl+Right</source>
-        <translation type="unfinished">Ctrl+Right</translation>
+        <translation>Ctrl+Right</translation>
     </message>
     <message>
         <source>P&amp;revious Frame</source>
-        <translation type="unfinished">&amp;Poprzednia klatka</translation>
+        <translation>&amp;Poprzednia klatka</translation>
     </message>
     <message>
         <source>Ctrl+Left</source>
-        <translation type="unfinished">Ctrl+Left</translation>
+        <translation>Ctrl+Left</translation>
     </message>
     <message>
         <source>&amp;First Frame</source>
-        <translation type="unfinished">P&amp;ierwsza klatka</translation>
+        <translation>P&amp;ierwsza klatka</translation>
     </message>
     <message>
         <source>Ctrl+Home</source>
-        <translation type="unfinished">Ctrl+Home</translation>
+        <translation>Ctrl+Home</translation>
     </message>
     <message>
         <source>&amp;Last Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ostatnia klatka</translation>
     </message>
     <message>
         <source>Ctrl+End</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+End</translation>
     </message>
 </context>
 <context>
@@ -3276,7 +3276,7 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source> — boxes left to right: %1</source>
-        <translation type="unfinished"></translation>
+        <translation> — pudełka od lewej do prawej: %1</translation>
     </message>
 </context>
 <context>
@@ -3355,19 +3355,19 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>Algorytm 1 z artykułu o filtracji gruntu dla żurawia przeładunkowego (filtracja gruntu w czasie rzeczywistym na rzadkich danych LIDAR). Każda kolumna pomiarowa (jeden punkt na pierścień przy danym azymucie) jest rzutowana na swoją płaszczyznę pionową (pozioma odległość na zewnątrz, wysokość) i przechodzona na zewnątrz od najniższego pierścienia: wektory jednostkowe kolejnych punktów, ich iloczyny skalarne przechowywane w pamięci trzech ostatnich; dopóki suma przekracza threshold_val, a każdy krok przesuwa się na zewnątrz o więcej niż x_thresh, punkty są gruntem, w przeciwnym razie przejście zostaje przerwane. Po pełnym obrocie do kandydatów dopasowywana jest płaszczyzna RANSAC (num_iter, thresh_dist, wczesne zakończenie przy inlier_ratio); gruntem jest każdy punkt w odległości do thresh_dist od niej (ransac_scope all) lub tylko leżący na niej kandydaci (candidates). Wymaga numerów pierścieni: podają je Velodyne VLP-16, HDL-32E, VLP-32C i symulator; dla klatek bez pierścieni z obrotowego czujnika (KITTI .bin, PLY, pliki PCD z Ouster) program uruchamiający je odtwarza; chmury lotnicze są odrzucane. Wartości domyślne, których artykuł nie podaje, zmierzono na sim:crane_yard (zob. README, Plugins).</translation>
     </message>
     <message>
         <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
-        <translation type="unfinished"></translation>
+        <translation>Krok wyznaczania gruntu z artykułów o kole napinającym i o najbliższej przeszkodzie: płaszczyzna RANSAC (model SACMODEL_PLANE lub SACMODEL_PERPENDICULAR_PLANE, gdy podano oś); inliery płaszczyzny są gruntem. Własna implementacja z własnym generatorem z ziarnem (bez globalnego rand()): punkty bez odbicia w miejscu czujnika są odrzucane, próbki współliniowe są odrzucane bez dopasowania, hipotezy są oceniane na losowym podzbiorze scoring_points, a próbkowanie kończy się po osiągnięciu ufności, że wylosowano próbkę złożoną wyłącznie z inlierów (najwyżej max_iterations); najlepsza płaszczyzna jest ponownie dopasowywana metodą najmniejszych kwadratów do swoich inlierów spośród wszystkich punktów, jak zoptymalizowane współczynniki PCL.</translation>
     </message>
     <message>
         <source>Ground by concentric zones (region-wise planes)</source>
-        <translation type="unfinished"></translation>
+        <translation>Grunt według stref koncentrycznych (płaszczyzny w obszarach)</translation>
     </message>
     <message>
         <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>Segmentacja gruntu w obszarach w duchu Patchwork / Patchwork++ (model stref koncentrycznych, dopasowanie płaszczyzn w obszarach; własny kod). Klatka jest poziomowana na płaszczyźnie gruntu oszacowanej z jej najniższych punktów w pobliżu czujnika, dzielona na 4 strefy pierścieni x sektorów we współrzędnych biegunowych, a każdy obszar dopasowuje płaszczyznę PCA do punktów startowych wyrastających z jego najniższych punktów (num_lpr, th_seeds, num_iter ponownych dopasowań w granicach th_dist). Obszar jest gruntem, gdy jego płaszczyzna jest pozioma (max_slope), jego wysokość mieści się w progu wyznaczonym z obszarów klatki w tym samym pierścieniu (lub jest on bardziej płaski niż typowy grunt strefy) i przedłuża on grunt obszaru leżącego wewnątrz niego; obszary zbyt małe lub zawierające tylko jeden łuk skanu przejmują płaszczyznę obszaru wewnętrznego. Nie wymaga numerów pierścieni. Wartości domyślne zmierzono na sim:powerline (pojazd z VLP-16), sim:crane_yard i KITTI (README, Plugins).</translation>
     </message>
 </context>
 <context>
@@ -3414,27 +3414,27 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;scale&apos; musi mieć wartość &quot;linear&quot; lub &quot;log&quot; (log: parametr liczbowy z max &gt; 0)</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: klucz metadanych &apos;predicts&apos; musi być listą nazw klas</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;requires&apos; must be a list</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: klucz metadanych &apos;requires&apos; musi być listą</translation>
     </message>
     <message>
         <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nieznana możliwość &apos;%2&apos; w &apos;requires&apos; (znane: %3)</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: etap &apos;%2&apos;: &apos;reads&apos; musi być tablicą kluczy parametrów</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: etap &apos;%2&apos; odczytuje &apos;%3&apos;, który nie jest parametrem</translation>
     </message>
 </context>
 <context>
@@ -3838,19 +3838,19 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     <name>lb::ScanStructure</name>
     <message>
         <source>its coordinates are relative to a survey origin, not to a sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>jej współrzędne są podane względem początku układu pomiarowego, a nie czujnika</translation>
     </message>
     <message>
         <source>it has too few points with a return</source>
-        <translation type="unfinished"></translation>
+        <translation>ma zbyt mało punktów z odbiciem</translation>
     </message>
     <message>
         <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
-        <translation type="unfinished"></translation>
+        <translation>jej punkty nie otaczają początku układu tak jak punkty obrotowego czujnika</translation>
     </message>
     <message>
         <source>the elevations of its points do not cluster into laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>kąty elewacji jej punktów nie skupiają się w pierścienie laserów</translation>
     </message>
 </context>
 <context>
@@ -4397,35 +4397,35 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: obrazy odległości wymagają siatki promieni; wzorzec %2 jej nie ma (użyj raster)</translation>
     </message>
     <message>
         <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
-        <translation type="unfinished"></translation>
+        <translation>użyj albo &apos;path&apos;, albo &apos;keyframes&apos; (ta sama lista)</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; musi mieć wartość catmull_rom lub linear, a nie &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; wymaga &apos;path&apos; z klatkami kluczowymi</translation>
     </message>
     <message>
         <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>użyj albo &apos;%1&apos;, albo &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; musi być listą {t, x, y, z, roll, pitch, yaw}</translation>
     </message>
     <message>
         <source>%1: no such trajectory file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie ma takiego pliku trajektorii</translation>
     </message>
     <message>
         <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
-        <translation type="unfinished"></translation>
+        <translation>plik trajektorii jest mapą {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</translation>
     </message>
 </context>
 <context>
@@ -4586,11 +4586,11 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Chmury punktów i sesje (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;Wszystkie pliki (*)</translation>
     </message>
     <message>
         <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nagrania i bagi ROS 2 (*.pcap *.pcapng *.db3 *.mcap);;Wszystkie pliki (*)</translation>
     </message>
 </context>
 <context>
@@ -4709,23 +4709,23 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Other (outside named stages)</source>
-        <translation type="unfinished"></translation>
+        <translation>Inne (poza nazwanymi etapami)</translation>
     </message>
     <message>
         <source>Levelling on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Poziomowanie na płaszczyźnie gruntu</translation>
     </message>
     <message>
         <source>Concentric zone model</source>
-        <translation type="unfinished"></translation>
+        <translation>Model stref koncentrycznych</translation>
     </message>
     <message>
         <source>Region-wise plane fitting</source>
-        <translation type="unfinished"></translation>
+        <translation>Dopasowanie płaszczyzn w obszarach</translation>
     </message>
     <message>
         <source>Region checks and labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Kontrole obszarów i etykiety</translation>
     </message>
 </context>
 <context>
@@ -4819,58 +4819,58 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Score all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Oceniaj wszystkie klasy</translation>
     </message>
     <message>
         <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
-        <translation type="unfinished"></translation>
+        <translation>Wyłączone: oceniane są tylko klasy, które według deklaracji wtyczka przewiduje, więc obiekty klas, których nigdy nie zwraca, nie są liczone jako pominięte</translation>
     </message>
     <message>
         <source>Scoring all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>Ocenianie wszystkich klas</translation>
     </message>
     <message>
         <source>Scoring %1 (the classes %2 predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ocenianie: %1 (klasy przewidywane przez %2)</translation>
     </message>
 </context>
 <context>
     <name>lb::SweepPlots</name>
     <message>
         <source>best of the other parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>najlepsze z pozostałych parametrów</translation>
     </message>
     <message>
         <source>mean</source>
-        <translation type="unfinished">średnia</translation>
+        <translation>średnia</translation>
     </message>
     <message>
         <source>combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>kombinacje</translation>
     </message>
     <message>
         <source>Precision-recall of </source>
-        <translation type="unfinished"></translation>
+        <translation>Precyzja i czułość dla </translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished">czułość</translation>
+        <translation>czułość</translation>
     </message>
     <message>
         <source>precision</source>
-        <translation type="unfinished">precyzja</translation>
+        <translation>precyzja</translation>
     </message>
     <message>
         <source>Pareto set</source>
-        <translation type="unfinished"></translation>
+        <translation>Zbiór Pareto</translation>
     </message>
     <message>
         <source>Objective vs time</source>
-        <translation type="unfinished"></translation>
+        <translation>Funkcja celu a czas</translation>
     </message>
     <message>
         <source>mean total time per frame (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>średni łączny czas na klatkę (ms)</translation>
     </message>
 </context>
 <context>
@@ -4924,31 +4924,31 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>First frame (Ctrl+Home)</source>
-        <translation type="unfinished"></translation>
+        <translation>Pierwsza klatka (Ctrl+Home)</translation>
     </message>
     <message>
         <source>Previous frame (Ctrl+Left)</source>
-        <translation type="unfinished"></translation>
+        <translation>Poprzednia klatka (Ctrl+Left)</translation>
     </message>
     <message>
         <source>Play / pause (Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>Odtwórz / wstrzymaj (Spacja)</translation>
     </message>
     <message>
         <source>Next frame (Ctrl+Right)</source>
-        <translation type="unfinished"></translation>
+        <translation>Następna klatka (Ctrl+Right)</translation>
     </message>
     <message>
         <source>Last frame (Ctrl+End)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ostatnia klatka (Ctrl+End)</translation>
     </message>
     <message>
         <source>frame %1 · %2 / %3</source>
-        <translation type="unfinished"></translation>
+        <translation>klatka %1 · %2 / %3</translation>
     </message>
     <message>
         <source>frame %1 · %2 / ∞</source>
-        <translation type="unfinished"></translation>
+        <translation>klatka %1 · %2 / ∞</translation>
     </message>
 </context>
 <context>
@@ -4991,587 +4991,587 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
-        <translation type="unfinished"></translation>
+        <translation>Czas rzeczywisty całego wywołania algorytmu; „Inne” to część poza nazwanymi etapami.</translation>
     </message>
 </context>
 <context>
     <name>lb::Tune</name>
     <message>
         <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: przegląd wymaga nagranych lub symulowanych klatek, a nie źródła na żywo</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs --frames N</source>
-        <translation type="unfinished">%1: nieograniczone źródło wymaga --frames N</translation>
+        <translation>%1: nieograniczone źródło wymaga --frames N</translation>
     </message>
     <message>
         <source>%1: no part.json (not the output of sweep --shard)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak part.json (to nie jest wynik sweep --shard)</translation>
     </message>
     <message>
         <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: to nie jest część przeglądu (kind &quot;sweep&quot;, shard [I, N], spec)</translation>
     </message>
     <message>
         <source>%1: missing (incomplete sweep part)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: brak (niekompletna część przeglądu)</translation>
     </message>
     <message>
         <source>%1: truncated record</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ucięty rekord</translation>
     </message>
     <message>
         <source>merge: no sweep parts given</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: nie podano części przeglądu</translation>
     </message>
     <message>
         <source>%1 and %2 are parts of different sweeps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 i %2 są częściami różnych przeglądów</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 is out of range</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: fragment %2/%3 jest poza zakresem</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: fragment %2/%3 podano dwukrotnie</translation>
     </message>
     <message>
         <source>merge: shard %1/%2 of the sweep is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: brak fragmentu %1/%2 przeglądu</translation>
     </message>
     <message>
         <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: opcje przeglądu nie są już rozwiązywane tak samo (zmieniła się wtyczka lub parametry)</translation>
     </message>
     <message>
         <source>merge: combination %1 appears in two parts</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: kombinacja %1 występuje w dwóch częściach</translation>
     </message>
     <message>
         <source>merge: the parts hold %1 of %2 combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: części zawierają %1 z %2 kombinacji</translation>
     </message>
     <message>
         <source>%1: unreadable sweep record near &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nieczytelny rekord przeglądu w pobliżu &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: przegląd dla %2 %3, ale zainstalowana wtyczka to %4 %5</translation>
     </message>
     <message>
         <source>--split %1: %2 has %3 frames, too few to split</source>
-        <translation type="unfinished"></translation>
+        <translation>--split %1: %2 ma %3 klatek, za mało do podziału</translation>
     </message>
     <message>
         <source>sweep: give at least one --vary KEY=…</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: podaj co najmniej jedno --vary KEY=…</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: nieznany parametr &apos;%2&apos;</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: pusta lista wartości</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;: &apos;%2&apos; jest zmieniany dwukrotnie</translation>
     </message>
     <message>
         <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: podaj --objective (np. objects.accuracy:CLASS); &apos;%1&apos; nie wskazuje żadnej klasy</translation>
     </message>
     <message>
         <source>--max-ms must be positive</source>
-        <translation type="unfinished"></translation>
+        <translation>--max-ms musi być dodatnie</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
-        <translation type="unfinished">--match-radius musi być dodatnią liczbą metrów</translation>
+        <translation>--match-radius musi być dodatnią liczbą metrów</translation>
     </message>
     <message>
         <source>--split must be a fraction between 0 and 1 (exclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>--split musi być ułamkiem z przedziału od 0 do 1 (bez końców)</translation>
     </message>
     <message>
         <source>--split and --validate exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--split i --validate wykluczają się wzajemnie</translation>
     </message>
     <message>
         <source>the number of validated combinations must be at least 1</source>
-        <translation type="unfinished"></translation>
+        <translation>liczba walidowanych kombinacji musi wynosić co najmniej 1</translation>
     </message>
     <message>
         <source>sweep: give at least one SOURCE</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: podaj co najmniej jedno SOURCE</translation>
     </message>
     <message>
         <source>--shard I/N needs 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard I/N wymaga 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard nie jest obsługiwane z --search refine: każdy krok zawężania zależy od wszystkich wcześniejszych wyników; podziel na fragmenty siatkę, a zawężaj bez podziału</translation>
     </message>
     <message>
         <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard nie jest obsługiwane z --validate ani --split: walidacja wymaga najlepszych spośród wszystkich kombinacji; zwaliduj scalony best.yaml za pomocą eval</translation>
     </message>
     <message>
         <source>sweep: more than %1 combinations; vary fewer values</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: ponad %1 kombinacji; zmieniaj mniej wartości</translation>
     </message>
     <message>
         <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: obszar roboczy innego przeglądu (inne opcje); usuń go lub wybierz inne --out</translation>
     </message>
     <message>
         <source>%1: does not belong to this sweep; remove the work area</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie należy do tego przeglądu; usuń obszar roboczy</translation>
     </message>
     <message>
         <source>a range is LO:HI:STEP (three numbers)</source>
-        <translation type="unfinished"></translation>
+        <translation>zakres ma postać LO:HI:STEP (trzy liczby)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; jest parametrem typu %2: podaj listę wartości, a nie zakres</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; nie jest %2</translation>
     </message>
     <message>
         <source>an integer</source>
-        <translation type="unfinished"></translation>
+        <translation>liczbą całkowitą</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>liczbą</translation>
     </message>
     <message>
         <source>the step must be positive, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>krok musi być dodatni, a nie %1</translation>
     </message>
     <message>
         <source>LO is greater than HI</source>
-        <translation type="unfinished"></translation>
+        <translation>LO jest większe niż HI</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must stay within [%2, %3]</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; musi mieścić się w [%2, %3]</translation>
     </message>
     <message>
         <source>%1 values; at most %2 per parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wartości; co najwyżej %2 na parametr</translation>
     </message>
     <message>
         <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
-        <translation type="unfinished"></translation>
+        <translation>oczekiwano KEY=V1,V2,… lub KEY=LO:HI:STEP</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished">nieznany parametr &apos;%1&apos; (znane: %2)</translation>
+        <translation>nieznany parametr &apos;%1&apos; (znane: %2)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; jest zmieniany dwukrotnie</translation>
     </message>
     <message>
         <source>empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>pusta lista wartości</translation>
     </message>
     <message>
         <source>empty value in the list</source>
-        <translation type="unfinished"></translation>
+        <translation>pusta wartość na liście</translation>
     </message>
     <message>
         <source>value &apos;%1&apos; given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>wartość &apos;%1&apos; podano dwukrotnie</translation>
     </message>
     <message>
         <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
-        <translation type="unfinished"></translation>
+        <translation>--search &apos;%1&apos;: oczekiwano grid, random:N (N &gt;= 1, opcjonalnie random:N:SEED) lub refine</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;: oczekiwano points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS lub objects.f1:CLASS</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;: &apos;%2&apos; nie jest klasą z tabeli klas</translation>
     </message>
 </context>
 <context>
     <name>lb::TunePanel</name>
     <message>
         <source>Apply tuned parameters (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zastosuj dostrojone parametry (%1)</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wybierz wtyczkę w panelu Algorytm, aby stroić jej parametry.</translation>
     </message>
     <message>
         <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 nie jest parametrem wtyczki z panelu Algorytm</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Najpierw wybierz wtyczkę w panelu Algorytm.</translation>
     </message>
     <message>
         <source>Choose a parameter to vary.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wybierz parametr do zmieniania.</translation>
     </message>
     <message>
         <source>Open a source first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Najpierw otwórz źródło.</translation>
     </message>
     <message>
         <source>There is no frame on screen.</source>
-        <translation type="unfinished"></translation>
+        <translation>Na ekranie nie ma żadnej klatki.</translation>
     </message>
     <message numerus="yes">
         <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Najpierw zapisz etykiety: %n inna klatka ma niezapisane zmiany.</numerusform>
+            <numerusform>Najpierw zapisz etykiety: %n inne klatki mają niezapisane zmiany.</numerusform>
+            <numerusform>Najpierw zapisz etykiety: %n innych klatek ma niezapisane zmiany.</numerusform>
         </translation>
     </message>
     <message>
         <source>The session has no labeled frames yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sesja nie ma jeszcze etykietowanych klatek.</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <source>Mean ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Średnia ms</translation>
     </message>
     <message>
         <source>Note</source>
-        <translation type="unfinished"></translation>
+        <translation>Uwagi</translation>
     </message>
     <message numerus="yes">
         <source>Running %n combination(s)…</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Wykonywanie %n kombinacji…</numerusform>
+            <numerusform>Wykonywanie %n kombinacji…</numerusform>
+            <numerusform>Wykonywanie %n kombinacji…</numerusform>
         </translation>
     </message>
     <message>
         <source>Canceling…</source>
-        <translation type="unfinished"></translation>
+        <translation>Anulowanie…</translation>
     </message>
     <message>
         <source>not eligible</source>
-        <translation type="unfinished"></translation>
+        <translation>niedopuszczalna</translation>
     </message>
     <message>
         <source>best</source>
-        <translation type="unfinished"></translation>
+        <translation>najlepsza</translation>
     </message>
     <message>
         <source>%1 over two parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 w funkcji dwóch parametrów</translation>
     </message>
     <message>
         <source>%1 against %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 względem %2</translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n kombinacja w %1 s. Najlepsza: %2 (%3 %4). Kliknij punkt lub wiersz, aby ją zastosować.</numerusform>
+            <numerusform>%n kombinacje w %1 s. Najlepsza: %2 (%3 %4). Kliknij punkt lub wiersz, aby ją zastosować.</numerusform>
+            <numerusform>%n kombinacji w %1 s. Najlepsza: %2 (%3 %4). Kliknij punkt lub wiersz, aby ją zastosować.</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n kombinacja w %1 s; nie jest dopuszczalna (funkcja celu nieokreślona lub przekroczony limit czasu).</numerusform>
+            <numerusform>%n kombinacje w %1 s; żadna nie jest dopuszczalna (funkcja celu nieokreślona lub przekroczony limit czasu).</numerusform>
+            <numerusform>%n kombinacji w %1 s; żadna nie jest dopuszczalna (funkcja celu nieokreślona lub przekroczony limit czasu).</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n combination(s); nothing was applied or written.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Anulowano po %n kombinacji; niczego nie zastosowano ani nie zapisano.</numerusform>
+            <numerusform>Anulowano po %n kombinacjach; niczego nie zastosowano ani nie zapisano.</numerusform>
+            <numerusform>Anulowano po %n kombinacjach; niczego nie zastosowano ani nie zapisano.</numerusform>
         </translation>
     </message>
     <message>
         <source>Combination %1 has not finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombinacja %1 nie została ukończona.</translation>
     </message>
     <message>
         <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Panel Algorytm pokazuje inną wtyczkę niż przegląd (%1).</translation>
     </message>
     <message>
         <source>The Algorithm panel already shows %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Panel Algorytm już pokazuje %1.</translation>
     </message>
     <message>
         <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
-        <translation type="unfinished"></translation>
+        <translation>Zastosowano %1 (cofnij za pomocą Ctrl+Z tutaj lub przycisku Cofnij).</translation>
     </message>
     <message>
         <source>Run a sweep first: there is no combination to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Najpierw uruchom przegląd: nie ma kombinacji do zapisania.</translation>
     </message>
     <message>
         <source>Saved %1 as %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zapisano %1 jako %2.</translation>
     </message>
     <message>
         <source>Tune</source>
-        <translation type="unfinished"></translation>
+        <translation>Strojenie</translation>
     </message>
     <message>
         <source>&amp;Algorithm</source>
-        <translation type="unfinished">&amp;Algorytm</translation>
+        <translation>&amp;Algorytm</translation>
     </message>
     <message>
         <source>&amp;Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Strojenie…</translation>
     </message>
     <message>
         <source>Sweep one or two parameters and apply the best combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Przeglądaj jeden lub dwa parametry i zastosuj najlepszą kombinację</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished">&amp;Edycja</translation>
+        <translation>&amp;Edycja</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Cofnij</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Ponów</translation>
     </message>
     <message>
         <source>&amp;Vary:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Zmieniaj:</translation>
     </message>
     <message>
         <source>&amp;And:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Oraz:</translation>
     </message>
     <message>
         <source>Points F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1 punktów</translation>
     </message>
     <message>
         <source>Points IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>IoU punktów</translation>
     </message>
     <message>
         <source>Objects accuracy TP / (TP + FN + FP)</source>
-        <translation type="unfinished"></translation>
+        <translation>Dokładność obiektów TP / (TP + FN + FP)</translation>
     </message>
     <message>
         <source>Objects F1</source>
-        <translation type="unfinished"></translation>
+        <translation>F1 obiektów</translation>
     </message>
     <message>
         <source>of</source>
-        <translation type="unfinished"></translation>
+        <translation>dla</translation>
     </message>
     <message>
         <source>&amp;Objective:</source>
-        <translation type="unfinished"></translation>
+        <translation>Funkcja &amp;celu:</translation>
     </message>
     <message>
         <source>Frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>Wyświetlana klatka</translation>
     </message>
     <message>
         <source>All frames of the source</source>
-        <translation type="unfinished"></translation>
+        <translation>Wszystkie klatki źródła</translation>
     </message>
     <message>
         <source>Labeled frames of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>Etykietowane klatki sesji</translation>
     </message>
     <message>
         <source>at most </source>
-        <translation type="unfinished"></translation>
+        <translation>co najwyżej </translation>
     </message>
     <message>
         <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Klatki odczytywane ze źródła (całe nagranie, ale nie więcej niż tyle; wymagane dla symulatora bez liczby klatek)</translation>
     </message>
     <message>
         <source>&amp;Frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Klatki:</translation>
     </message>
     <message>
         <source>Grid (every combination)</source>
-        <translation type="unfinished"></translation>
+        <translation>Siatka (każda kombinacja)</translation>
     </message>
     <message>
         <source>Refine (grid, then halve the steps around the best)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zawężanie (siatka, potem połowienie kroków wokół najlepszej)</translation>
     </message>
     <message>
         <source>no time budget</source>
-        <translation type="unfinished"></translation>
+        <translation>bez limitu czasu</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Combinations slower than this (mean total per frame) cannot be the best</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombinacje wolniejsze niż ta wartość (średni łączny czas na klatkę) nie mogą być najlepsze</translation>
     </message>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Wyszukiwanie:</translation>
     </message>
     <message>
         <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
-        <translation type="unfinished"></translation>
+        <translation>wszystko (np. channels&gt;=6 lub range:0-30)</translation>
     </message>
     <message>
         <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
-        <translation type="unfinished"></translation>
+        <translation>Obszary zainteresowania jak dla --roi, oddzielone spacjami (oceniana jest ich część wspólna)</translation>
     </message>
     <message>
         <source>&amp;Region:</source>
-        <translation type="unfinished"></translation>
+        <translation>O&amp;bszar:</translation>
     </message>
     <message>
         <source>&amp;Run Sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Uruchom przegląd</translation>
     </message>
     <message>
         <source>Run every combination on the frames (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>Uruchom każdą kombinację na klatkach (Enter)</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">Anuluj</translation>
+        <translation>Anuluj</translation>
     </message>
     <message>
         <source>Stop the sweep; nothing is applied or written (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zatrzymaj przegląd; nic nie zostanie zastosowane ani zapisane (Esc)</translation>
     </message>
     <message>
         <source>%v / %m</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m</translation>
     </message>
     <message>
         <source>Click a point or a cell to apply that combination</source>
-        <translation type="unfinished"></translation>
+        <translation>Kliknij punkt lub komórkę, aby zastosować tę kombinację</translation>
     </message>
     <message>
         <source>Click a row to apply that combination to the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>Kliknij wiersz, aby zastosować tę kombinację w panelu Algorytm</translation>
     </message>
     <message>
         <source>Save as &amp;Preset…</source>
-        <translation type="unfinished"></translation>
+        <translation>Zapisz jako &amp;zestaw parametrów…</translation>
     </message>
     <message>
         <source>Write the selected combination (else the best) as a preset YAML</source>
-        <translation type="unfinished"></translation>
+        <translation>Zapisz wybraną kombinację (w przeciwnym razie najlepszą) jako zestaw parametrów YAML</translation>
     </message>
     <message>
         <source>Undo %1 (Ctrl+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cofnij %1 (Ctrl+Z)</translation>
     </message>
     <message>
         <source>Redo %1 (Ctrl+Shift+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ponów %1 (Ctrl+Shift+Z)</translation>
     </message>
     <message>
         <source>Save preset</source>
-        <translation type="unfinished">Zapisz zestaw parametrów</translation>
+        <translation>Zapisz zestaw parametrów</translation>
     </message>
     <message>
         <source>Presets (*.yaml)</source>
-        <translation type="unfinished">Zestawy parametrów (*.yaml)</translation>
+        <translation>Zestawy parametrów (*.yaml)</translation>
     </message>
     <message>
         <source>%1: a live source can only be tuned on the frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: źródło na żywo można stroić tylko na wyświetlanej klatce</translation>
     </message>
     <message>
         <source>the frame on screen has no labels to score against</source>
-        <translation type="unfinished"></translation>
+        <translation>wyświetlana klatka nie ma etykiet, względem których można oceniać</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs a frame limit</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nieograniczone źródło wymaga limitu klatek</translation>
     </message>
 </context>
 <context>
     <name>lb::TuneVaryRow</name>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>Zakres</translation>
     </message>
     <message>
         <source>List</source>
-        <translation type="unfinished"></translation>
+        <translation>Lista</translation>
     </message>
     <message>
         <source>A range from low to high (inclusive) in steps, or a list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>Zakres od najniższej do najwyższej wartości (włącznie) z krokiem lub lista wartości</translation>
     </message>
     <message>
         <source>Lowest value</source>
-        <translation type="unfinished"></translation>
+        <translation>Najniższa wartość</translation>
     </message>
     <message>
         <source>Highest value (included when the steps reach it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Najwyższa wartość (uwzględniana, gdy kroki ją osiągną)</translation>
     </message>
     <message>
         <source>Step between values</source>
-        <translation type="unfinished"></translation>
+        <translation>Krok między wartościami</translation>
     </message>
     <message>
         <source>values, comma-separated</source>
-        <translation type="unfinished"></translation>
+        <translation>wartości oddzielone przecinkami</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>do</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>krok</translation>
     </message>
     <message>
         <source>— none —</source>
-        <translation type="unfinished"></translation>
+        <translation>— brak —</translation>
     </message>
     <message numerus="yes">
         <source>%n value(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n wartość</numerusform>
+            <numerusform>%n wartości</numerusform>
+            <numerusform>%n wartości</numerusform>
         </translation>
     </message>
 </context>
@@ -5703,11 +5703,11 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kalibracja VLS-128 wymaga 128 wpisów w lasers:</translation>
     </message>
     <message>
         <source>%1: laser_id %2 is out of range or repeated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: laser_id %2 jest poza zakresem lub się powtarza</translation>
     </message>
 </context>
 <context>
@@ -6181,315 +6181,315 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
-        <translation type="unfinished"></translation>
+        <translation>Model Velodyne: vlp16, vlp16_hires, hdl32e, vlp32c lub vls128 (tylko pliki bag).</translation>
     </message>
     <message>
         <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
-        <translation type="unfinished"></translation>
+        <translation>--model: &apos;%1&apos; musi mieć wartość vlp16, vlp16_hires, hdl32e, vlp32c lub vls128</translation>
     </message>
     <message>
         <source>%1: --shard needs a recording or simulated source, not a live stream</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: --shard wymaga nagrania lub źródła symulowanego, a nie strumienia na żywo</translation>
     </message>
     <message>
         <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
-        <translation type="unfinished"></translation>
+        <translation>przepustowość: %1 klatek/s, %2 punktów/s (na podstawie średniego czasu rzeczywistego całego wywołania)</translation>
     </message>
     <message>
         <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
-        <translation type="unfinished"></translation>
+        <translation>czas procesora: %1 ms na wywołanie (średnio, wszystkie wątki), %2 x czas rzeczywisty</translation>
     </message>
     <message>
         <source>--messages must be points or packets</source>
-        <translation type="unfinished"></translation>
+        <translation>--messages musi mieć wartość points lub packets</translation>
     </message>
     <message>
         <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
-        <translation type="unfinished"></translation>
+        <translation>convert: --messages packets wymaga nagrania pcap jako wejścia (plik bag jest konwertowany jako points)</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2: %3 pakietów w %4 komunikatach VelodyneScan</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2: %3 klatek, %4 punktów (PointCloud2 na /points)</translation>
     </message>
     <message>
         <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Format wyjściowy: pcd, ply, las, bin, csv, mcap lub hdf5 (jeden plik OUT.h5).</translation>
     </message>
     <message>
         <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tylko MCAP: points (PointCloud2 na klatkę) lub packets (VelodyneScan, tylko nagrania; dla nich domyślne).</translation>
     </message>
     <message>
         <source>convert: --messages applies to --format mcap only</source>
-        <translation type="unfinished"></translation>
+        <translation>convert: --messages dotyczy tylko --format mcap</translation>
     </message>
     <message>
         <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Z --shard: katalog części dla &apos;lidarbench-cli merge&apos;.</translation>
     </message>
     <message>
         <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zapisz wykresy (czasy etapów, TP/FN/FP na klatkę, mapa obiektów) jako pliki PNG w DIR; raport Markdown je osadza.</translation>
     </message>
     <message>
         <source>Score every class (default: only the classes the plugin declares it predicts).</source>
-        <translation type="unfinished"></translation>
+        <translation>Oceniaj każdą klasę (domyślnie: tylko klasy, które wtyczka deklaruje jako przewidywane).</translation>
     </message>
     <message>
         <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
-        <translation type="unfinished"></translation>
+        <translation>eval: --shard I/N i --out DIR muszą być podane razem (--out to katalog części)</translation>
     </message>
     <message>
         <source>Output directory for the merged result (must not exist yet).</source>
-        <translation type="unfinished"></translation>
+        <translation>Katalog wyjściowy dla scalonego wyniku (nie może jeszcze istnieć).</translation>
     </message>
     <message>
         <source>merge: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: --out DIR jest wymagane</translation>
     </message>
     <message>
         <source>%1: already exists; merge writes a new directory</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: już istnieje; merge zapisuje nowy katalog</translation>
     </message>
     <message>
         <source>merge: %1 is a sweep part, but this build has no sweep support</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 jest częścią przeglądu, ale ta kompilacja nie obsługuje przeglądów</translation>
     </message>
     <message>
         <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: nieznany rodzaj &apos;%2&apos; (eval, run lub sweep)</translation>
     </message>
     <message>
         <source>merged %1 %2 parts -&gt; %3</source>
-        <translation type="unfinished"></translation>
+        <translation>scalono %1: %2 części -&gt; %3</translation>
     </message>
     <message>
         <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
-        <translation type="unfinished"></translation>
+        <translation>pcap lub mcap (komunikaty VelodyneScan, jeden na obrót); domyślnie według rozszerzenia.</translation>
     </message>
     <message>
         <source>record: --format must be pcap or mcap</source>
-        <translation type="unfinished"></translation>
+        <translation>record: --format musi mieć wartość pcap lub mcap</translation>
     </message>
     <message>
         <source>%1: no data packets were received</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nie odebrano żadnych pakietów danych</translation>
     </message>
     <message>
         <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
-        <translation type="unfinished"></translation>
+        <translation>Format klatek: pcd (domyślny), las, bin, csv, ply, pcap (czujniki Velodyne), hdf5 (--out to jeden plik) lub range (16-bitowe obrazy PNG odległości, intensywności i etykiet).</translation>
     </message>
     <message>
         <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Czujnik: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 lub plik .yaml czujnika.</translation>
     </message>
     <message>
         <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate: --format musi mieć wartość pcd, las, bin, csv, ply, pcap, hdf5 lub range</translation>
     </message>
     <message>
         <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard &apos;%1&apos;: oczekiwano I/N, gdzie 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>ETA %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pozostało %1</translation>
     </message>
     <message>
         <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: oceniono %2 kombinacji (%3 odczytano z przerwanego przebiegu), funkcja celu %4</translation>
     </message>
     <message>
         <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
-        <translation type="unfinished"></translation>
+        <translation>brak dopuszczalnej kombinacji (funkcja celu nieokreślona lub przekroczone --max-ms); brak best.yaml</translation>
     </message>
     <message>
         <source>best: %1  objective %2  mean %3 ms per frame</source>
-        <translation type="unfinished"></translation>
+        <translation>najlepsza: %1  funkcja celu %2  średnio %3 ms na klatkę</translation>
     </message>
     <message>
         <source>combination</source>
-        <translation type="unfinished"></translation>
+        <translation>kombinacja</translation>
     </message>
     <message>
         <source>parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>parametry</translation>
     </message>
     <message>
         <source>train</source>
-        <translation type="unfinished"></translation>
+        <translation>uczenie</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>walidacja</translation>
     </message>
     <message>
         <source>gap</source>
-        <translation type="unfinished"></translation>
+        <translation>różnica</translation>
     </message>
     <message>
         <source>Train vs validation (%1):</source>
-        <translation type="unfinished"></translation>
+        <translation>Uczenie a walidacja (%1):</translation>
     </message>
     <message>
         <source>written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>zapisano: %1</translation>
     </message>
     <message>
         <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
-        <translation type="unfinished"></translation>
+        <translation>Zmieniaj parametr (można powtarzać): KEY=V1,V2,... lub KEY=LO:HI:STEP (włącznie).</translation>
     </message>
     <message>
         <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
-        <translation type="unfinished"></translation>
+        <translation>grid (wszystkie kombinacje, domyślnie), random:N[:SEED] (N losowych próbek z ziarnem) lub refine (grid, a potem spadek po współrzędnych od najlepszego punktu z połowieniem kroków).</translation>
     </message>
     <message>
         <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
-        <translation type="unfinished"></translation>
+        <translation>Co oznacza najlepsza: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) lub objects.f1:CLASS.</translation>
     </message>
     <message>
         <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kombinacje, których średni łączny czas na klatkę przekracza MS, nie są dopuszczalne.</translation>
     </message>
     <message>
         <source>Use the first N frames of each source.</source>
-        <translation type="unfinished"></translation>
+        <translation>Użyj pierwszych N klatek każdego źródła.</translation>
     </message>
     <message>
         <source>Score the best combinations on these held-out sources (all up to the next option).</source>
-        <translation type="unfinished"></translation>
+        <translation>Oceń najlepsze kombinacje na tych odłożonych źródłach (wszystkich aż do następnej opcji).</translation>
     </message>
     <message>
         <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ucz na pierwszej części F klatek każdego źródła, waliduj na pozostałych.</translation>
     </message>
     <message>
         <source>How many of the best combinations to validate (default 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ile najlepszych kombinacji walidować (domyślnie 5).</translation>
     </message>
     <message>
         <source>Run only the I-th of N disjoint parts of the combinations.</source>
-        <translation type="unfinished"></translation>
+        <translation>Uruchom tylko I-tą z N rozłącznych części kombinacji.</translation>
     </message>
     <message>
         <source>Worker threads (default: all cores).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wątki robocze (domyślnie: wszystkie rdzenie).</translation>
     </message>
     <message>
         <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nie pozwalaj wtyczkom ponownie używać niezmienionych etapów między kombinacjami (do pomiarów).</translation>
     </message>
     <message>
         <source>Output directory.</source>
-        <translation type="unfinished"></translation>
+        <translation>Katalog wyjściowy.</translation>
     </message>
     <message>
         <source>Print a JSON summary on standard output.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wypisz podsumowanie JSON na standardowe wyjście.</translation>
     </message>
     <message>
         <source>sweep: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: --out DIR jest wymagane</translation>
     </message>
     <message>
         <source>sweep: plots skipped (this build has no offscreen renderer)</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep: pominięto wykresy (ta kompilacja nie ma renderera pozaekranowego)</translation>
     </message>
     <message>
         <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eval --plots wymaga renderera pozaekranowego (ta kompilacja ma LB_BUILD_RENDER=OFF)</translation>
     </message>
     <message>
         <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation type="unfinished"></translation>
+        <translation>SOURCE to plik (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), katalog główny zbioru danych, bag ROS 2 (bag:PATH[?topic=NAME&amp;...], folder bag, .db3 lub .mcap), udp://ADDR:PORT lub sim:NAME[?key=value&amp;...].</translation>
     </message>
     <message>
         <source>%1: malformed frame evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: nieprawidłowa ocena klatki</translation>
     </message>
     <message>
         <source>%1: a frame evaluation has no frame index</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: ocena klatki nie ma indeksu klatki</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 i %2 oceniono z różnymi tabelami klas (classes.yaml)</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 i %2 zapisano z różnymi tabelami klas (classes.yaml)</translation>
     </message>
     <message>
         <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 występuje w dwóch częściach (%2 i %3); części run zawierają rozłączne klatki</translation>
     </message>
     <message>
         <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: jest katalogiem; --format hdf5 zapisuje jeden plik (np. out.h5)</translation>
     </message>
     <message>
         <source>%1: timing state lacks &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: w stanie pomiaru czasów brakuje &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: &apos;shard&apos; musi mieć postać [I, N], gdzie 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard: &apos;%1&apos; musi mieć postać I/N, gdzie 0 &lt;= I &lt; N (I-ta z N części, licząc od 0)</translation>
     </message>
     <message>
         <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>Przetwarzaj tylko część I z N (numeracja od 0; ciągłe bloki klatek) i zapisz katalog części dla &apos;lidarbench-cli merge&apos;.</translation>
     </message>
     <message>
         <source>%1: not a JSON object (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: to nie jest obiekt JSON (%2)</translation>
     </message>
     <message>
         <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: to nie jest katalog części (brak part.json; części zapisuje się z --shard I/N)</translation>
     </message>
     <message>
         <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 jest częścią &apos;%2&apos;, ale %3 jest częścią &apos;%4&apos;; scalaj części jednego polecenia</translation>
     </message>
     <message>
         <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 to fragment %2, ale %3 to fragment %4; części jednego polecenia mają wspólne N</translation>
     </message>
     <message>
         <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: %1 i %2 są częściami różnych poleceń (różni się &apos;%3&apos;)</translation>
     </message>
     <message>
         <source>%1/part.json: its frame range is not that of shard %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json: jego zakres klatek nie odpowiada fragmentowi %2</translation>
     </message>
     <message>
         <source>merge: shard %1 is given twice (%2 and %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: fragment %1 podano dwukrotnie (%2 i %3)</translation>
     </message>
     <message>
         <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge: brakujące fragmenty: %1; merge wymaga wszystkich %2 części polecenia</translation>
     </message>
     <message>
         <source>%1: a timing stage has no id</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: etap w pomiarze czasów nie ma identyfikatora</translation>
     </message>
     <message>
         <source>%1: stage point counts must be [stage, points] pairs</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: liczby punktów etapów muszą być parami [stage, points]</translation>
     </message>
     <message>
         <source>%1: the part was made by %2 %3 but this installation has version %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: część została utworzona przez %2 %3, ale ta instalacja ma wersję %4</translation>
     </message>
 </context>
 <context>
@@ -6532,15 +6532,15 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
-        <translation type="unfinished"></translation>
+        <translation>Strój progi: oceń każdą kombinację zmienianych parametrów tak jak eval i wybierz najlepszą.</translation>
     </message>
     <message>
         <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
-        <translation type="unfinished"></translation>
+        <translation>Opisz źródło: dla pliku bag tematy, typy, liczby komunikatów i zakres czasu; dla innych klatki, częstotliwość i liczniki.</translation>
     </message>
     <message>
         <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
-        <translation type="unfinished"></translation>
+        <translation>Połącz katalogi części podzielonego na fragmenty eval, run lub sweep (--shard I/N) w jeden wynik.</translation>
     </message>
 </context>
 <context>
@@ -6674,19 +6674,19 @@ Odzyskać je? Odzyskane etykiety są wyświetlane, ale nie są zapisane, dopóki
     </message>
     <message>
         <source>Labels: class (ground truth)</source>
-        <translation type="unfinished"></translation>
+        <translation>Etykiety: klasa (prawda odniesienia)</translation>
     </message>
     <message>
         <source>Labels: class (from the file)</source>
-        <translation type="unfinished"></translation>
+        <translation>Etykiety: klasa (z pliku)</translation>
     </message>
     <message>
         <source>Algorithm output: predicted class</source>
-        <translation type="unfinished"></translation>
+        <translation>Wynik algorytmu: przewidziana klasa</translation>
     </message>
     <message>
         <source>Errors: algorithm output vs labels</source>
-        <translation type="unfinished"></translation>
+        <translation>Błędy: wynik algorytmu a etykiety</translation>
     </message>
 </context>
 </TS>

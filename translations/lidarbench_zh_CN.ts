@@ -44,12 +44,12 @@
     </message>
     <message>
         <source>Reset to Defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>恢复默认值</translation>
     </message>
     <message numerus="yes">
         <source>%n parameter(s) differ from the plugin defaults (marked ●)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个参数与插件默认值不同（标记为 ●）</numerusform>
         </translation>
     </message>
 </context>
@@ -99,207 +99,207 @@
     <name>lb::Bag</name>
     <message>
         <source>%1: neither a rosbag2 sqlite3 file nor an MCAP file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：既不是 rosbag2 sqlite3 文件，也不是 MCAP 文件</translation>
     </message>
     <message>
         <source>%1: mixes sqlite3 and MCAP files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：混用了 sqlite3 和 MCAP 文件</translation>
     </message>
     <message>
         <source>%1: no rosbag2_bagfile_information</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有 rosbag2_bagfile_information</translation>
     </message>
     <message>
         <source>%1: compressed rosbag2 bags (%2) are not supported; decompress with &apos;ros2 bag convert&apos; first</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不支持压缩的 rosbag2 包（%2）；请先用 &apos;ros2 bag convert&apos; 解压</translation>
     </message>
     <message>
         <source>%1: lists no bag files</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未列出任何 bag 文件</translation>
     </message>
     <message>
         <source>%1: missing bag file %2 (listed in metadata.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：缺少 bag 文件 %2（已在 metadata.yaml 中列出）</translation>
     </message>
     <message>
         <source>%1: no metadata.yaml, .db3 or .mcap file in this folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：此文件夹中没有 metadata.yaml、.db3 或 .mcap 文件</translation>
     </message>
     <message>
         <source>%1: interpolation must be sequence or driver</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：interpolation 必须为 sequence 或 driver</translation>
     </message>
     <message>
         <source>%1: unknown key &apos;%2&apos; (expected topic, model, return, calibration, interpolation)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未知键 &apos;%2&apos;（应为 topic、model、return、calibration、interpolation）</translation>
     </message>
     <message>
         <source>%1: no topic %2 (topics: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有话题 %2（现有话题：%3）</translation>
     </message>
     <message>
         <source>%1: topic %2 has type %3, which is not supported (%4, %5 or %6)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2 的类型为 %3，不受支持（支持 %4、%5 或 %6）</translation>
     </message>
     <message>
         <source>%1: no point-cloud or Velodyne packet topic (topics: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有点云或 Velodyne 数据包话题（现有话题：%2）</translation>
     </message>
     <message>
         <source>%1: several readable topics, choose one with bag:PATH?topic=NAME: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：有多个可读话题，请用 bag:PATH?topic=NAME 选择其一：%2</translation>
     </message>
     <message>
         <source>%1: topic %2 is serialised as &apos;%3&apos;; only cdr is supported</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2 的序列化格式为 &apos;%3&apos;；仅支持 cdr</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2，消息 %3：%4</translation>
     </message>
     <message>
         <source>%1: topic %2 has no packet or header stamps; frame times are the bag&apos;s receive times</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2 没有数据包时间戳或消息头时间戳；帧时间采用 bag 的接收时间</translation>
     </message>
     <message>
         <source>%1: topic %2: frame %3 could not be decoded again</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2：无法再次解码第 %3 帧</translation>
     </message>
     <message>
         <source>%1: topic %2, message %3 has no header stamp; using the bag&apos;s receive time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2 的消息 %3 没有消息头时间戳；使用 bag 的接收时间</translation>
     </message>
     <message>
         <source>%1: topic %2 has %3 frames; there is no frame %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：话题 %2 有 %3 帧；不存在第 %4 帧</translation>
     </message>
     <message>
         <source>%1: no Velodyne data packets (UDP port 2368, 1206 bytes)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有 Velodyne 数据包（UDP 端口 2368，1206 字节）</translation>
     </message>
     <message>
         <source>CDR message of %1 bytes has no encapsulation header</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 字节的 CDR 消息没有封装头</translation>
     </message>
     <message>
         <source>unsupported CDR encapsulation %1 %2 (only XCDR1 little/big endian: 00 01 / 00 00)</source>
-        <translation type="unfinished"></translation>
+        <translation>不支持的 CDR 封装 %1 %2（仅支持 XCDR1 小端/大端：00 01 / 00 00）</translation>
     </message>
     <message>
         <source>CDR %1 of %2 bytes at offset %3 runs past the end of the %4-byte message</source>
-        <translation type="unfinished"></translation>
+        <translation>偏移 %3 处 %2 字节的 CDR %1 超出了 %4 字节消息的末尾</translation>
     </message>
     <message>
         <source>CDR sequence length %1 at offset %2 needs at least %3 bytes but %4 remain</source>
-        <translation type="unfinished"></translation>
+        <translation>偏移 %2 处的 CDR 序列长度 %1 至少需要 %3 字节，但只剩 %4 字节</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished">%1：%2</translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>implausible uncompressed size %1</source>
-        <translation type="unfinished"></translation>
+        <translation>不合理的未压缩大小 %1</translation>
     </message>
     <message>
         <source>uncompressed chunk of %1 bytes claims %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 字节的未压缩块声称大小为 %2</translation>
     </message>
     <message>
         <source>corrupt zstd chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>zstd 块已损坏（%1）</translation>
     </message>
     <message>
         <source>zstd chunk inflates to %1 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>zstd 块解压后为 %1 字节，而不是 %2</translation>
     </message>
     <message>
         <source>corrupt lz4 chunk (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>lz4 块已损坏（%1）</translation>
     </message>
     <message>
         <source>lz4 chunk inflates to %1 bytes, not %2 (truncated?)</source>
-        <translation type="unfinished"></translation>
+        <translation>lz4 块解压后为 %1 字节，而不是 %2（被截断？）</translation>
     </message>
     <message>
         <source>unsupported chunk compression &apos;%1&apos; (none, zstd or lz4)</source>
-        <translation type="unfinished"></translation>
+        <translation>不支持的块压缩方式 &apos;%1&apos;（应为 none、zstd 或 lz4）</translation>
     </message>
     <message>
         <source>zstd compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>zstd 压缩失败（%1）</translation>
     </message>
     <message>
         <source>lz4 compression failed (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>lz4 压缩失败（%1）</translation>
     </message>
     <message>
         <source>%1: field of %2 bytes runs past the record&apos;s end</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 字节的字段超出了记录末尾</translation>
     </message>
     <message>
         <source>%1: corrupt MCAP at offset %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：MCAP 在偏移 %2 处损坏：%3</translation>
     </message>
     <message>
         <source>%1: message on unknown channel %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：消息属于未知通道 %2</translation>
     </message>
     <message>
         <source>%1: cannot open</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法打开</translation>
     </message>
     <message>
         <source>%1: write failed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：写入失败</translation>
     </message>
     <message>
         <source>%1: cannot create</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法创建</translation>
     </message>
     <message>
         <source>%1: a VelodyneScan packet must have 1206 bytes, not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：VelodyneScan 数据包必须为 1206 字节，而不是 %2</translation>
     </message>
     <message>
         <source>%1: cannot rename into place (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法重命名到目标位置（%2）</translation>
     </message>
     <message>
         <source>PointCloud2 data has %1 bytes, less than row_step × height = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 数据有 %1 字节，少于 row_step × height = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 row_step %1 is less than width × point_step = %2 × %3</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 的 row_step %1 小于 width × point_step = %2 × %3</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; has unknown datatype %2</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 字段 &apos;%1&apos; 的数据类型 %2 未知</translation>
     </message>
     <message>
         <source>PointCloud2 field &apos;%1&apos; (offset %2) does not fit in point_step %3</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 字段 &apos;%1&apos;（偏移 %2）超出了 point_step %3</translation>
     </message>
     <message>
         <source>PointCloud2 has no x, y and z fields</source>
-        <translation type="unfinished"></translation>
+        <translation>PointCloud2 没有 x、y 和 z 字段</translation>
     </message>
     <message>
         <source>%1: not a readable rosbag2 sqlite3 file (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是可读的 rosbag2 sqlite3 文件（%2）</translation>
     </message>
     <message>
         <source>%1: no such bag file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有此 bag 文件</translation>
     </message>
     <message>
         <source>%1: message row %2 has disappeared</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：消息行 %2 已消失</translation>
     </message>
     <message>
         <source>%1: cannot open as sqlite3 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法作为 sqlite3 打开（%2）</translation>
     </message>
 </context>
 <context>
@@ -345,14 +345,14 @@
     <name>lb::Capabilities</name>
     <message>
         <source>%1 frame %2 has no ring field and its points do not come from a spinning sensor at the origin (%3): %4 needs per-laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 第 %2 帧没有 ring 字段，且其点并非来自位于原点的旋转传感器（%3）：%4 需要逐激光器的线束号</translation>
     </message>
 </context>
 <context>
     <name>lb::ChartView</name>
     <message>
         <source>Open in Window</source>
-        <translation type="unfinished"></translation>
+        <translation>在窗口中打开</translation>
     </message>
 </context>
 <context>
@@ -547,15 +547,15 @@
     </message>
     <message>
         <source>%1: frame %2 has no labels (labels/%3.label or objects/%3.yaml)</source>
-        <translation type="unfinished">%1：第 %2 帧没有标签（labels/%3.label 或 objects/%3.yaml）</translation>
+        <translation>%1：第 %2 帧没有标签（labels/%3.label 或 objects/%3.yaml）</translation>
     </message>
     <message>
         <source>%1: frame %2 has no labels; give --labels DIR (a labeled dataset root)</source>
-        <translation type="unfinished">%1：第 %2 帧没有标签；请指定 --labels DIR（已标注的数据集根目录）</translation>
+        <translation>%1：第 %2 帧没有标签；请指定 --labels DIR（已标注数据集的根目录）</translation>
     </message>
     <message>
         <source>%1: predicts class &apos;%2&apos;, which the class table lacks</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：预测了类别 &apos;%2&apos;，但类别表中没有该类别</translation>
     </message>
 </context>
 <context>
@@ -710,15 +710,15 @@
     </message>
     <message>
         <source>(the classes the plugin predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>（插件预测的类别）</translation>
     </message>
     <message>
         <source>Classes scored</source>
-        <translation type="unfinished"></translation>
+        <translation>参与评分的类别</translation>
     </message>
     <message>
         <source>Plots</source>
-        <translation type="unfinished">图表</translation>
+        <translation>图表</translation>
     </message>
 </context>
 <context>
@@ -743,7 +743,7 @@
     </message>
     <message>
         <source>%1: not a file LidarBench can open (point clouds: pcd, ply, las, csv/xyz/txt, KITTI bin; captures: pcap; ROS 2 bags: db3, mcap or their folder; dataset folders; session files)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是 LidarBench 能打开的文件（点云：pcd、ply、las、csv/xyz/txt、KITTI bin；捕获文件：pcap；ROS 2 bag：db3、mcap 或其所在文件夹；数据集文件夹；会话文件）</translation>
     </message>
 </context>
 <context>
@@ -794,7 +794,7 @@
     </message>
     <message>
         <source>unknown format &apos;%1&apos; (expected pcd, ply, las, bin, csv, pcap or hdf5)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知格式 &apos;%1&apos;（应为 pcd、ply、las、bin、csv、pcap 或 hdf5）</translation>
     </message>
 </context>
 <context>
@@ -828,11 +828,11 @@
     </message>
     <message>
         <source>a point has ring %1: the dot-product method handles at most %2 rings</source>
-        <translation type="unfinished"></translation>
+        <translation>某个点的线束号为 %1：点积法最多支持 %2 条线束</translation>
     </message>
     <message>
         <source>no point of the frame has a ring number</source>
-        <translation type="unfinished"></translation>
+        <translation>该帧中没有任何点带有线束号</translation>
     </message>
 </context>
 <context>
@@ -854,165 +854,165 @@
     <name>lb::GroundPlaneRansac</name>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">帧中有 NaN 或无穷大坐标</translation>
+        <translation>帧中有 NaN 或无穷大坐标</translation>
     </message>
     <message>
         <source>fewer than 3 points with a return: no plane can be fitted</source>
-        <translation type="unfinished"></translation>
+        <translation>有回波的点少于 3 个：无法拟合平面</translation>
     </message>
     <message>
         <source>no ground plane: every sample was collinear or outside the axis constraint</source>
-        <translation type="unfinished"></translation>
+        <translation>无地平面：所有样本都共线或不满足轴约束</translation>
     </message>
 </context>
 <context>
     <name>lb::GroundZones</name>
     <message>
         <source>empty frame</source>
-        <translation type="unfinished">空帧</translation>
+        <translation>空帧</translation>
     </message>
     <message>
         <source>frame has NaN or infinite coordinates</source>
-        <translation type="unfinished">帧中有 NaN 或无穷大坐标</translation>
+        <translation>帧中有 NaN 或无穷大坐标</translation>
     </message>
     <message>
         <source>ground.zones: the zones need min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</source>
-        <translation type="unfinished"></translation>
+        <translation>ground.zones：各区域需满足 min_range &lt; zone1_start &lt; zone2_start &lt; zone3_start &lt; max_range</translation>
     </message>
     <message>
         <source>no point lies between min_range and max_range of the sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>没有点位于传感器的 min_range 与 max_range 之间</translation>
     </message>
 </context>
 <context>
     <name>lb::Hdf5</name>
     <message>
         <source>missing dataset &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>缺少数据集 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a dataset (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 不是数据集（%2）</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be %2, not %3</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;%1&apos; 必须为 %2，而不是 %3</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;%1&apos; 必须是一维的</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; claims %2 values (at most %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;%1&apos; 声称有 %2 个值（最多 %3 个）</translation>
     </message>
     <message>
         <source>dataset &apos;%1&apos; has %2 values for %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;%1&apos; 有 %2 个值，但点数为 %3</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;%1&apos; (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取数据集 &apos;%1&apos;（%2）</translation>
     </message>
     <message>
         <source>&apos;objects&apos; is not a dataset</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;objects&apos; 不是数据集</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be a compound {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;objects&apos; 必须是复合类型 {id u32, class u16, centroid f64[3], min f64[3], max f64[3], yaw f64, score f64}</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; must be one-dimensional</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;objects&apos; 必须是一维的</translation>
     </message>
     <message>
         <source>dataset &apos;objects&apos; is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>数据集 &apos;objects&apos; 过长</translation>
     </message>
     <message>
         <source>cannot read dataset &apos;objects&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取数据集 &apos;objects&apos;</translation>
     </message>
     <message>
         <source>attribute &apos;%1&apos; must be [x, y, z, roll, pitch, yaw]</source>
-        <translation type="unfinished"></translation>
+        <translation>属性 &apos;%1&apos; 必须为 [x, y, z, roll, pitch, yaw]</translation>
     </message>
     <message>
         <source>%1: group %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：组 %2：%3</translation>
     </message>
     <message>
         <source>attribute &apos;format&apos; is &apos;%1&apos;, not lidarbench-hdf5</source>
-        <translation type="unfinished"></translation>
+        <translation>属性 &apos;format&apos; 为 &apos;%1&apos;，而不是 lidarbench-hdf5</translation>
     </message>
     <message>
         <source>format_version %1 is not supported (1)</source>
-        <translation type="unfinished"></translation>
+        <translation>不支持 format_version %1（支持 1）</translation>
     </message>
     <message>
         <source>missing group /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>缺少组 /frames</translation>
     </message>
     <message>
         <source>/frames is not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>/frames 不是组</translation>
     </message>
     <message>
         <source>cannot list /frames</source>
-        <translation type="unfinished"></translation>
+        <translation>无法列出 /frames</translation>
     </message>
     <message>
         <source>not a group</source>
-        <translation type="unfinished"></translation>
+        <translation>不是组</translation>
     </message>
     <message>
         <source>attribute &apos;origin&apos; must be [x, y, z]</source>
-        <translation type="unfinished"></translation>
+        <translation>属性 &apos;origin&apos; 必须为 [x, y, z]</translation>
     </message>
     <message>
         <source>not an HDF5 file</source>
-        <translation type="unfinished"></translation>
+        <translation>不是 HDF5 文件</translation>
     </message>
     <message>
         <source>cannot open as HDF5 (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法作为 HDF5 打开（%1）</translation>
     </message>
     <message>
         <source>%1: frame %2 does not exist (%3 frames)</source>
-        <translation type="unfinished">%1：第 %2 帧不存在（共 %3 帧）</translation>
+        <translation>%1：第 %2 帧不存在（共 %3 帧）</translation>
     </message>
     <message>
         <source>%1: the deflate level must be 0–9</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：deflate 级别必须为 0–9</translation>
     </message>
     <message>
         <source>this HDF5 library has no deflate filter</source>
-        <translation type="unfinished"></translation>
+        <translation>此 HDF5 库没有 deflate 过滤器</translation>
     </message>
     <message>
         <source>cannot create the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法创建文件（%1）</translation>
     </message>
     <message>
         <source>cannot create group /frames (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法创建组 /frames（%1）</translation>
     </message>
     <message>
         <source>%1: group %2: %3 labels for %4 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：组 %2：%4 个点有 %3 个标签</translation>
     </message>
     <message>
         <source>cannot create the group (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法创建组（%1）</translation>
     </message>
     <message>
         <source>cannot write dataset &apos;objects&apos; (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入数据集 &apos;objects&apos;（%1）</translation>
     </message>
     <message>
         <source>cannot write the file (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入文件（%1）</translation>
     </message>
 </context>
 <context>
@@ -1078,7 +1078,7 @@
     </message>
     <message>
         <source>%1: read error after %2 of %3 points</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：读取 %3 个点中的 %2 个后出错</translation>
     </message>
 </context>
 <context>
@@ -1349,11 +1349,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Playback paused while labeling</source>
-        <translation type="unfinished"></translation>
+        <translation>标注期间已暂停回放</translation>
     </message>
     <message>
         <source>%1 (%2 % of the frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（占该帧的 %2 %）</translation>
     </message>
 </context>
 <context>
@@ -1443,35 +1443,35 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message numerus="yes">
         <source>Erase %Ln point(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>清除 %Ln 个点的标签</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Label %Ln point(s) as %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>将 %Ln 个点标注为 %1</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Change %Ln point label(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>更改 %Ln 个点的标签</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Create %1 object %2 (%Ln point(s))</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>创建 %1 目标 %2（%Ln 个点）</numerusform>
         </translation>
     </message>
     <message>
         <source>Delete %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>删除 %1 目标 %2</translation>
     </message>
     <message>
         <source>Edit %1 object %2</source>
-        <translation type="unfinished"></translation>
+        <translation>编辑 %1 目标 %2</translation>
     </message>
 </context>
 <context>
@@ -1969,30 +1969,30 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>&amp;Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>消息(&amp;M)…</translation>
     </message>
     <message>
         <source>%1[*] – LidarBench</source>
-        <translation type="unfinished"></translation>
+        <translation>%1[*] – LidarBench</translation>
     </message>
 </context>
 <context>
     <name>lb::MessagePanel</name>
     <message>
         <source>All Messages…</source>
-        <translation type="unfinished"></translation>
+        <translation>所有消息…</translation>
     </message>
     <message>
         <source>Dismiss</source>
-        <translation type="unfinished"></translation>
+        <translation>关闭</translation>
     </message>
     <message>
         <source>Messages</source>
-        <translation type="unfinished"></translation>
+        <translation>消息</translation>
     </message>
     <message>
         <source>No messages in this session.</source>
-        <translation type="unfinished"></translation>
+        <translation>本次会话中没有消息。</translation>
     </message>
 </context>
 <context>
@@ -2649,294 +2649,294 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Upper bound on the hypotheses drawn (collinear draws included); adaptive stopping usually ends far earlier (scalar ransac_iterations).</source>
-        <translation type="unfinished"></translation>
+        <translation>抽取假设数的上限（包括共线的抽样）；自适应停止通常会提前很多结束（标量 ransac_iterations）。</translation>
     </message>
     <message>
         <source>Confidence</source>
-        <translation type="unfinished"></translation>
+        <translation>置信度</translation>
     </message>
     <message>
         <source>Sampling stops once the probability of having drawn at least one all-inlier sample reaches this, for the best inlier share seen so far: log(1 - confidence) / log(1 - w^3) hypotheses.</source>
-        <translation type="unfinished"></translation>
+        <translation>按迄今为止最佳的内点比例，当至少抽到一个全内点样本的概率达到此值时停止采样：共需 log(1 - confidence) / log(1 - w^3) 个假设。</translation>
     </message>
     <message>
         <source>Scoring points</source>
-        <translation type="unfinished"></translation>
+        <translation>评分点数</translation>
     </message>
     <message>
         <source>Hypotheses are scored on this many randomly drawn points (0 = all); the final inliers and the least-squares refit use every point. 20000 keeps a 240k-point frame&apos;s iterations cheap; on crane_yard the result is the same as scoring all points.</source>
-        <translation type="unfinished"></translation>
+        <translation>在这么多个随机抽取的点上为假设评分（0 = 全部）；最终内点和最小二乘重新拟合使用所有点。20000 可使 240k 点的帧迭代开销很低；在 crane_yard 上，结果与对所有点评分相同。</translation>
     </message>
     <message>
         <source>Sensor height</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器高度</translation>
     </message>
     <message>
         <source>Height of the sensor above the ground; 0 estimates it from the frame (the levelling plane).</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器距地面的高度；0 表示从帧中估计（调平平面）。</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished">传感器</translation>
+        <translation>传感器</translation>
     </message>
     <message>
         <source>Level on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>在地平面上调平</translation>
     </message>
     <message>
         <source>Estimate the ground orientation from the lowest points near the sensor and work in that frame, so tilted sensors (crane_yard tilt 20) see level zones.</source>
-        <translation type="unfinished"></translation>
+        <translation>根据传感器附近的最低点估计地面朝向，并在该坐标系中处理，使倾斜的传感器（crane_yard tilt 20）也能得到水平的区域。</translation>
     </message>
     <message>
         <source>Maximum tilt</source>
-        <translation type="unfinished"></translation>
+        <translation>最大倾角</translation>
     </message>
     <message>
         <source>A levelling plane tilted more than this is distrusted; the sensor frame is used as it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>倾斜超过此值的调平平面不可信；此时直接使用传感器坐标系。</translation>
     </message>
     <message>
         <source>Minimum range</source>
-        <translation type="unfinished"></translation>
+        <translation>最小距离</translation>
     </message>
     <message>
         <source>Points nearer than this (and no-return points at the origin) are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>比此值更近的点（以及位于原点的无回波点）保持未标注。</translation>
     </message>
     <message>
         <source>Zones</source>
-        <translation type="unfinished"></translation>
+        <translation>区域</translation>
     </message>
     <message>
         <source>Maximum range</source>
-        <translation type="unfinished"></translation>
+        <translation>最大距离</translation>
     </message>
     <message>
         <source>Outer radius of the last zone; farther points are left unlabeled.</source>
-        <translation type="unfinished"></translation>
+        <translation>最后一个区域的外半径；更远的点保持未标注。</translation>
     </message>
     <message>
         <source>Zone 1 start</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 1 起点</translation>
     </message>
     <message>
         <source>Inner radius of zone 1 (zone 0 runs from min_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 1 的内半径（区域 0 从 min_range 开始）。</translation>
     </message>
     <message>
         <source>Zone 2 start</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 2 起点</translation>
     </message>
     <message>
         <source>Inner radius of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 2 的内半径。</translation>
     </message>
     <message>
         <source>Zone 3 start</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 3 起点</translation>
     </message>
     <message>
         <source>Inner radius of zone 3 (it runs to max_range).</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 3 的内半径（该区域延伸到 max_range）。</translation>
     </message>
     <message>
         <source>Rings in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 0 的环数</translation>
     </message>
     <message>
         <source>Radial divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 0 的径向划分数。</translation>
     </message>
     <message>
         <source>Sectors in zone 0</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 0 的扇区数</translation>
     </message>
     <message>
         <source>Angular divisions of zone 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 0 的角向划分数。</translation>
     </message>
     <message>
         <source>Rings in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 1 的环数</translation>
     </message>
     <message>
         <source>Radial divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 1 的径向划分数。</translation>
     </message>
     <message>
         <source>Sectors in zone 1</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 1 的扇区数</translation>
     </message>
     <message>
         <source>Angular divisions of zone 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 1 的角向划分数。</translation>
     </message>
     <message>
         <source>Rings in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 2 的环数</translation>
     </message>
     <message>
         <source>Radial divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 2 的径向划分数。</translation>
     </message>
     <message>
         <source>Sectors in zone 2</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 2 的扇区数</translation>
     </message>
     <message>
         <source>Angular divisions of zone 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 2 的角向划分数。</translation>
     </message>
     <message>
         <source>Rings in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 3 的环数</translation>
     </message>
     <message>
         <source>Radial divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 3 的径向划分数。</translation>
     </message>
     <message>
         <source>Sectors in zone 3</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 3 的扇区数</translation>
     </message>
     <message>
         <source>Angular divisions of zone 3.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 3 的角向划分数。</translation>
     </message>
     <message>
         <source>Lowest points</source>
-        <translation type="unfinished"></translation>
+        <translation>最低点</translation>
     </message>
     <message>
         <source>Number of lowest points of a region whose mean height (the lowest point representative) starts the seeds.</source>
-        <translation type="unfinished"></translation>
+        <translation>区块中最低点的数量，其平均高度（最低点代表）作为种子点的起点。</translation>
     </message>
     <message>
         <source>Plane fit</source>
-        <translation type="unfinished"></translation>
+        <translation>平面拟合</translation>
     </message>
     <message>
         <source>Seed height</source>
-        <translation type="unfinished"></translation>
+        <translation>种子高度</translation>
     </message>
     <message>
         <source>Seeds are the region&apos;s points below the lowest point representative plus this.</source>
-        <translation type="unfinished"></translation>
+        <translation>种子点是区块中低于最低点代表加上此值的点。</translation>
     </message>
     <message>
         <source>Ground distance</source>
-        <translation type="unfinished"></translation>
+        <translation>地面距离</translation>
     </message>
     <message>
         <source>A point within this distance of its region&apos;s plane (above, or up to 0.5 m below) is ground. Default 0.07 m, measured on sim:crane_yard (seeds 1, 2): 0.125 (Patchwork&apos;s KITTI value) takes the feet of walls and people seen by a sensor 0.44 m high (precision 0.97), 0.05 loses recall on the VLP-16 power-line terrain.</source>
-        <translation type="unfinished"></translation>
+        <translation>到所在区块平面距离在此值以内（上方，或下方最多 0.5 m）的点为地面。默认 0.07 m，在 sim:crane_yard（种子 1、2）上测得：0.125（Patchwork 的 KITTI 取值）会把 0.44 m 高的传感器看到的墙脚和人的脚部算作地面（精确率 0.97），0.05 会在 VLP-16 电力线地形上损失召回率。</translation>
     </message>
     <message>
         <source>Plane refits</source>
-        <translation type="unfinished"></translation>
+        <translation>平面重新拟合次数</translation>
     </message>
     <message>
         <source>PCA plane fits per region, each on the points within th_dist of the previous plane.</source>
-        <translation type="unfinished"></translation>
+        <translation>每个区块的 PCA 平面拟合次数，每次都使用距上一个平面 th_dist 以内的点。</translation>
     </message>
     <message>
         <source>Minimum points</source>
-        <translation type="unfinished"></translation>
+        <translation>最少点数</translation>
     </message>
     <message>
         <source>A region with fewer points fits no plane of its own and takes the plane of the ground region inside it.</source>
-        <translation type="unfinished"></translation>
+        <translation>点数少于此值的区块不拟合自己的平面，而是采用其内侧地面区块的平面。</translation>
     </message>
     <message>
         <source>Maximum slope</source>
-        <translation type="unfinished"></translation>
+        <translation>最大坡度</translation>
     </message>
     <message>
         <source>Uprightness: a region&apos;s plane tilted more than this from the levelled vertical is not ground (walls, vehicle sides).</source>
-        <translation type="unfinished"></translation>
+        <translation>水平度：区块平面相对调平后的水平方向倾斜超过此值时不是地面（墙壁、车辆侧面）。</translation>
     </message>
     <message>
         <source>Checks</source>
-        <translation type="unfinished"></translation>
+        <translation>检查</translation>
     </message>
     <message>
         <source>Elevation margin</source>
-        <translation type="unfinished"></translation>
+        <translation>高程余量</translation>
     </message>
     <message>
         <source>A region is ground only if its height is below the typical ground height of its ring (median of the frame&apos;s upright regions + 3 robust sigma, at least this margin), or it continues the inner ground within step_tolerance (a hill), or it is flatter than the zone&apos;s median ground region with no object over it.</source>
-        <translation type="unfinished"></translation>
+        <translation>区块只有在以下情况下才是地面：其高度低于所在环的典型地面高度（该帧中平面水平的区块的中位数 + 3 个稳健 sigma，至少为此余量）；或它在 step_tolerance 内延续内侧地面（山坡）；或它比该区域的中位地面区块更平坦且上方没有物体。</translation>
     </message>
     <message>
         <source>Step tolerance</source>
-        <translation type="unfinished"></translation>
+        <translation>台阶容差</translation>
     </message>
     <message>
         <source>A region&apos;s plane must continue the ground of the region inside it: its support&apos;s height may differ from the inner ground region&apos;s by this much ...</source>
-        <translation type="unfinished"></translation>
+        <translation>区块的平面必须延续其内侧区块的地面：其支撑点的高度与内侧地面区块的高度最多相差此值 ...</translation>
     </message>
     <message>
         <source>Grade allowance</source>
-        <translation type="unfinished"></translation>
+        <translation>坡度变化余量</translation>
     </message>
     <message>
         <source>... plus this much per metre between the two regions (at most 10 m of run): a grade change the terrain may have. Measured on sim:powerline (VLP-16 vehicle): 0.15 loses recall 0.02 on hills.</source>
-        <translation type="unfinished"></translation>
+        <translation>... 再加上两个区块之间每米此值（最多计 10 m 水平距离）：即地形可能存在的坡度变化。在 sim:powerline（VLP-16 车辆）上测得：0.15 会使山坡上的召回率损失 0.02。</translation>
     </message>
     <message>
         <source>Object share above an arc</source>
-        <translation type="unfinished"></translation>
+        <translation>弧上方的物体比例</translation>
     </message>
     <message>
         <source>A region holding a single scan arc (no plane of its own) is ground only if at most this share of its points lie well (0.3 m) above the arc: more means the arc is the foot of a wall or an object.</source>
-        <translation type="unfinished"></translation>
+        <translation>只包含一条扫描弧（没有自己的平面）的区块，只有当其点中最多此比例明显（0.3 m）高于该弧时才是地面：比例更高说明该弧是墙脚或物体的底部。</translation>
     </message>
     <message>
         <source>Reflection depth</source>
-        <translation type="unfinished"></translation>
+        <translation>反射深度</translation>
     </message>
     <message>
         <source>Zone-0 points more than this below the ground (multipath reflections) are labeled noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>区域 0 中低于地面超过此值的点（多径反射）被标注为噪声。</translation>
     </message>
     <message>
         <source>Noise</source>
-        <translation type="unfinished"></translation>
+        <translation>噪声</translation>
     </message>
 </context>
 <context>
     <name>lb::ParameterRow</name>
     <message>
         <source>Actions for this parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>此参数的操作</translation>
     </message>
     <message>
         <source>Reset to Default</source>
-        <translation type="unfinished"></translation>
+        <translation>恢复默认值</translation>
     </message>
     <message>
         <source>Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>调优…</translation>
     </message>
     <message>
         <source>%1: %2 is outside the range %3 to %4%5; the value stays %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 超出范围 %3 到 %4%5；值保持为 %6</translation>
     </message>
     <message>
         <source>, paper symbol &lt;i&gt;%1&lt;/i&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>，论文符号 &lt;i&gt;%1&lt;/i&gt;</translation>
     </message>
     <message>
         <source>Range %1 to %2%3, step %4; default %5</source>
-        <translation type="unfinished"></translation>
+        <translation>范围 %1 到 %2%3，步长 %4；默认值 %5</translation>
     </message>
     <message>
         <source>The slider moves on a log scale.</source>
-        <translation type="unfinished"></translation>
+        <translation>滑块按对数刻度移动。</translation>
     </message>
     <message>
         <source>Arrow keys and the wheel on the slider move one step.</source>
-        <translation type="unfinished"></translation>
+        <translation>在滑块上按方向键或滚动滚轮每次移动一步。</translation>
     </message>
 </context>
 <context>
@@ -3141,39 +3141,39 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <name>lb::PlaybackController</name>
     <message>
         <source>&amp;Play / Pause</source>
-        <translation type="unfinished">播放/暂停(&amp;P)</translation>
+        <translation>播放/暂停(&amp;P)</translation>
     </message>
     <message>
         <source>&amp;Next Frame</source>
-        <translation type="unfinished">下一帧(&amp;N)</translation>
+        <translation>下一帧(&amp;N)</translation>
     </message>
     <message>
         <source>Ctrl+Right</source>
-        <translation type="unfinished">Ctrl+Right</translation>
+        <translation>Ctrl+Right</translation>
     </message>
     <message>
         <source>P&amp;revious Frame</source>
-        <translation type="unfinished">上一帧(&amp;R)</translation>
+        <translation>上一帧(&amp;R)</translation>
     </message>
     <message>
         <source>Ctrl+Left</source>
-        <translation type="unfinished">Ctrl+Left</translation>
+        <translation>Ctrl+Left</translation>
     </message>
     <message>
         <source>&amp;First Frame</source>
-        <translation type="unfinished">第一帧(&amp;F)</translation>
+        <translation>第一帧(&amp;F)</translation>
     </message>
     <message>
         <source>Ctrl+Home</source>
-        <translation type="unfinished">Ctrl+Home</translation>
+        <translation>Ctrl+Home</translation>
     </message>
     <message>
         <source>&amp;Last Frame</source>
-        <translation type="unfinished"></translation>
+        <translation>最后一帧(&amp;L)</translation>
     </message>
     <message>
         <source>Ctrl+End</source>
-        <translation type="unfinished"></translation>
+        <translation>Ctrl+End</translation>
     </message>
 </context>
 <context>
@@ -3256,7 +3256,7 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source> — boxes left to right: %1</source>
-        <translation type="unfinished"></translation>
+        <translation> — 箱体从左到右：%1</translation>
     </message>
 </context>
 <context>
@@ -3335,19 +3335,19 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Algorithm 1 of the loader-crane ground-filtration paper (real-time ground filtration on sparse LIDAR data). Each firing column (one point per ring at an azimuth) is projected onto its vertical plane (outward horizontal distance, height) and walked outward from the lowest ring: unit vectors of consecutive points, their dot products kept in a memory of three; while the sum exceeds threshold_val and every step moves outward by more than x_thresh the points are ground, otherwise the walk breaks. After the full revolution a RANSAC plane (num_iter, thresh_dist, early exit at inlier_ratio) is fitted to the candidates; every point within thresh_dist of it is ground (ransac_scope all), or only the candidates on it (candidates). Needs ring numbers: Velodyne VLP-16, HDL-32E, VLP-32C and the simulator give them; for ring-less frames of a spinning sensor (KITTI .bin, PLY, Ouster PCDs) the runner reconstructs them; airborne clouds are refused. Defaults the paper does not give were measured on sim:crane_yard (see README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>装载起重机地面滤除论文（稀疏 LIDAR 数据上的实时地面滤除）中的算法 1。每个发射列（同一方位角上每条线束一个点）投影到其竖直平面上（向外的水平距离、高度），并从最低线束开始向外遍历：计算相邻点的单位向量，其点积保存在长度为三的记忆中；只要总和超过 threshold_val 且每一步向外移动都大于 x_thresh，这些点就是地面，否则遍历中断。旋转一整圈后，对候选点拟合 RANSAC 平面（num_iter、thresh_dist，在 inlier_ratio 处提前退出）；到该平面距离在 thresh_dist 以内的所有点均为地面（ransac_scope all），或仅平面上的候选点为地面（candidates）。需要线束号：Velodyne VLP-16、HDL-32E、VLP-32C 和仿真器会提供线束号；对于旋转传感器的无线束号帧（KITTI .bin、PLY、Ouster PCD），运行器会重建线束号；机载点云会被拒绝。论文未给出的默认值在 sim:crane_yard 上测得（见 README 中的 Plugins 部分）。</translation>
     </message>
     <message>
         <source>The ground step of the idler and nearest-obstacle papers: a RANSAC plane (the SACMODEL_PLANE model, or SACMODEL_PERPENDICULAR_PLANE when an axis is given); inliers of the plane are ground. Own implementation with its own seeded generator (no process-wide rand()): no-return points at the sensor are dropped, collinear samples are rejected without fitting, hypotheses are scored on a random subset of scoring_points and sampling stops once the confidence of having drawn an all-inlier sample is reached (at most max_iterations); the best plane is refitted by least squares on its inliers over all points, as PCL&apos;s optimised coefficients.</source>
-        <translation type="unfinished"></translation>
+        <translation>托辊支架论文和最近障碍物论文中的地面步骤：RANSAC 平面（SACMODEL_PLANE 模型，给定轴时为 SACMODEL_PERPENDICULAR_PLANE）；平面的内点为地面。自行实现，带有自己的种子生成器（不使用进程全局的 rand()）：丢弃位于传感器处的无回波点，共线样本不经拟合直接拒绝，假设在 scoring_points 个点的随机子集上评分，当抽到全内点样本的置信度达到要求时停止采样（最多 max_iterations 次）；最佳平面用其在全部点中的内点以最小二乘重新拟合，相当于 PCL 的优化系数。</translation>
     </message>
     <message>
         <source>Ground by concentric zones (region-wise planes)</source>
-        <translation type="unfinished"></translation>
+        <translation>基于同心区域的地面（分区块平面）</translation>
     </message>
     <message>
         <source>Region-wise ground segmentation in the spirit of Patchwork / Patchwork++ (concentric zone model, region-wise plane fitting; own code). The frame is levelled on a ground plane estimated from its lowest points near the sensor, cut into 4 zones of rings x sectors in polar coordinates, and every region fits a PCA plane to seeds grown from its lowest points (num_lpr, th_seeds, num_iter refits within th_dist). A region is ground when its plane is upright (max_slope), its height passes the threshold learned from the frame&apos;s regions on the same ring (or it is flatter than the zone&apos;s typical ground), and it continues the ground of the region inside it; regions too small or one scan arc thin take the inner region&apos;s plane. Needs no ring numbers. Defaults measured on sim:powerline (VLP-16 vehicle), sim:crane_yard and KITTI (README, Plugins).</source>
-        <translation type="unfinished"></translation>
+        <translation>借鉴 Patchwork / Patchwork++ 思路的分区块地面分割（同心区域模型、分区块平面拟合；自有代码）。先根据传感器附近的最低点估计地平面并将帧调平，再在极坐标下切分为 4 个区域，每个区域由环 × 扇区构成；每个区块对由其最低点生长出的种子点拟合 PCA 平面（num_lpr、th_seeds，在 th_dist 内重新拟合 num_iter 次）。当区块平面足够水平（max_slope）、其高度通过从该帧同一环上的区块学到的阈值（或比该区域的典型地面更平坦），并且延续其内侧区块的地面时，该区块为地面；过小或只有一条扫描弧那么薄的区块采用内侧区块的平面。不需要线束号。默认值在 sim:powerline（VLP-16 车辆）、sim:crane_yard 和 KITTI 上测得（见 README 中的 Plugins 部分）。</translation>
     </message>
 </context>
 <context>
@@ -3394,27 +3394,27 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>%1: &apos;scale&apos; must be &quot;linear&quot; or &quot;log&quot; (log: a numeric parameter with max &gt; 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;scale&apos; 必须为 &quot;linear&quot; 或 &quot;log&quot;（log：max &gt; 0 的数值参数）</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;predicts&apos; must be a list of class names</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：元数据键 &apos;predicts&apos; 必须是类别名称列表</translation>
     </message>
     <message>
         <source>%1: metadata key &apos;requires&apos; must be a list</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：元数据键 &apos;requires&apos; 必须是列表</translation>
     </message>
     <message>
         <source>%1: unknown capability &apos;%2&apos; in &apos;requires&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;requires&apos; 中有未知能力 &apos;%2&apos;（已知：%3）</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos;: &apos;reads&apos; must be an array of parameter keys</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：阶段 &apos;%2&apos;：&apos;reads&apos; 必须是参数键数组</translation>
     </message>
     <message>
         <source>%1: stage &apos;%2&apos; reads &apos;%3&apos;, which is not a parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：阶段 &apos;%2&apos; 读取 &apos;%3&apos;，但它不是参数</translation>
     </message>
 </context>
 <context>
@@ -3818,19 +3818,19 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     <name>lb::ScanStructure</name>
     <message>
         <source>its coordinates are relative to a survey origin, not to a sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>其坐标相对于测量原点，而不是传感器</translation>
     </message>
     <message>
         <source>it has too few points with a return</source>
-        <translation type="unfinished"></translation>
+        <translation>有回波的点太少</translation>
     </message>
     <message>
         <source>its points do not surround the origin as a spinning sensor&apos;s do</source>
-        <translation type="unfinished"></translation>
+        <translation>其点不像旋转传感器那样环绕原点</translation>
     </message>
     <message>
         <source>the elevations of its points do not cluster into laser rings</source>
-        <translation type="unfinished"></translation>
+        <translation>其点的仰角没有聚集成激光线束</translation>
     </message>
 </context>
 <context>
@@ -4377,35 +4377,35 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>%1: range images need a grid of rays; the %2 pattern has none (use raster)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：距离图像需要光线网格；%2 扫描模式没有网格（请使用 raster）</translation>
     </message>
     <message>
         <source>use either &apos;path&apos; or &apos;keyframes&apos; (the same list)</source>
-        <translation type="unfinished"></translation>
+        <translation>请使用 &apos;path&apos; 或 &apos;keyframes&apos; 之一（两者为同一列表）</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; must be catmull_rom or linear, not &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; 必须为 catmull_rom 或 linear，而不是 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>&apos;interpolation&apos; needs a &apos;path&apos; of keyframes</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;interpolation&apos; 需要一个由关键帧组成的 &apos;path&apos;</translation>
     </message>
     <message>
         <source>use either &apos;%1&apos; or &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>请使用 &apos;%1&apos; 或 &apos;velocity&apos;/&apos;yaw_rate&apos;/&apos;length&apos; 之一</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must be a list of {t, x, y, z, roll, pitch, yaw}</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 必须是 {t, x, y, z, roll, pitch, yaw} 列表</translation>
     </message>
     <message>
         <source>%1: no such trajectory file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有此轨迹文件</translation>
     </message>
     <message>
         <source>a trajectory file is a map {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</source>
-        <translation type="unfinished"></translation>
+        <translation>轨迹文件是映射 {path: [{t, x, y, z, roll, pitch, yaw}, …], interpolation, loop}</translation>
     </message>
 </context>
 <context>
@@ -4566,11 +4566,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Point clouds and sessions (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>点云和会话 (*.pcd *.ply *.las *.csv *.xyz *.txt *.bin *.pcap *.h5 *.db3 *.mcap *.yaml *.yml);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Captures and ROS 2 bags (*.pcap *.pcapng *.db3 *.mcap);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>捕获文件和 ROS 2 bag (*.pcap *.pcapng *.db3 *.mcap);;所有文件 (*)</translation>
     </message>
 </context>
 <context>
@@ -4689,23 +4689,23 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Other (outside named stages)</source>
-        <translation type="unfinished"></translation>
+        <translation>其他（命名阶段之外）</translation>
     </message>
     <message>
         <source>Levelling on the ground plane</source>
-        <translation type="unfinished"></translation>
+        <translation>在地平面上调平</translation>
     </message>
     <message>
         <source>Concentric zone model</source>
-        <translation type="unfinished"></translation>
+        <translation>同心区域模型</translation>
     </message>
     <message>
         <source>Region-wise plane fitting</source>
-        <translation type="unfinished"></translation>
+        <translation>分区块平面拟合</translation>
     </message>
     <message>
         <source>Region checks and labels</source>
-        <translation type="unfinished"></translation>
+        <translation>区块检查与标注</translation>
     </message>
 </context>
 <context>
@@ -4799,58 +4799,58 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Score all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>对所有类别评分</translation>
     </message>
     <message>
         <source>Off: only the classes the plugin declares it predicts are scored, so objects of classes it never outputs are not counted as missed</source>
-        <translation type="unfinished"></translation>
+        <translation>关闭时：只对插件声明会预测的类别评分，因此插件从不输出的类别的目标不计为漏检</translation>
     </message>
     <message>
         <source>Scoring all classes</source>
-        <translation type="unfinished"></translation>
+        <translation>正在对所有类别评分</translation>
     </message>
     <message>
         <source>Scoring %1 (the classes %2 predicts)</source>
-        <translation type="unfinished"></translation>
+        <translation>正在对 %1 评分（%2 预测的类别）</translation>
     </message>
 </context>
 <context>
     <name>lb::SweepPlots</name>
     <message>
         <source>best of the other parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>其他参数取最佳值</translation>
     </message>
     <message>
         <source>mean</source>
-        <translation type="unfinished">平均</translation>
+        <translation>平均</translation>
     </message>
     <message>
         <source>combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>组合</translation>
     </message>
     <message>
         <source>Precision-recall of </source>
-        <translation type="unfinished"></translation>
+        <translation>精确率-召回率: </translation>
     </message>
     <message>
         <source>recall</source>
-        <translation type="unfinished">召回率</translation>
+        <translation>召回率</translation>
     </message>
     <message>
         <source>precision</source>
-        <translation type="unfinished">精确率</translation>
+        <translation>精确率</translation>
     </message>
     <message>
         <source>Pareto set</source>
-        <translation type="unfinished"></translation>
+        <translation>帕累托集</translation>
     </message>
     <message>
         <source>Objective vs time</source>
-        <translation type="unfinished"></translation>
+        <translation>优化指标与耗时</translation>
     </message>
     <message>
         <source>mean total time per frame (ms)</source>
-        <translation type="unfinished"></translation>
+        <translation>每帧平均总耗时 (ms)</translation>
     </message>
 </context>
 <context>
@@ -4904,31 +4904,31 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>First frame (Ctrl+Home)</source>
-        <translation type="unfinished"></translation>
+        <translation>第一帧 (Ctrl+Home)</translation>
     </message>
     <message>
         <source>Previous frame (Ctrl+Left)</source>
-        <translation type="unfinished"></translation>
+        <translation>上一帧 (Ctrl+Left)</translation>
     </message>
     <message>
         <source>Play / pause (Space)</source>
-        <translation type="unfinished"></translation>
+        <translation>播放 / 暂停 (Space)</translation>
     </message>
     <message>
         <source>Next frame (Ctrl+Right)</source>
-        <translation type="unfinished"></translation>
+        <translation>下一帧 (Ctrl+Right)</translation>
     </message>
     <message>
         <source>Last frame (Ctrl+End)</source>
-        <translation type="unfinished"></translation>
+        <translation>最后一帧 (Ctrl+End)</translation>
     </message>
     <message>
         <source>frame %1 · %2 / %3</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 帧 · %2 / %3</translation>
     </message>
     <message>
         <source>frame %1 · %2 / ∞</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 帧 · %2 / ∞</translation>
     </message>
 </context>
 <context>
@@ -4971,575 +4971,575 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Wall time of the whole algorithm call; &quot;Other&quot; is the part outside the named stages.</source>
-        <translation type="unfinished"></translation>
+        <translation>整个算法调用的墙钟时间；“其他”为命名阶段之外的部分。</translation>
     </message>
 </context>
 <context>
     <name>lb::Tune</name>
     <message>
         <source>%1: a sweep needs recorded or simulated frames, not a live source</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：参数扫描需要录制的或仿真的帧，而不是实时数据源</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs --frames N</source>
-        <translation type="unfinished">%1：无界数据源需要 --frames N</translation>
+        <translation>%1：无界数据源需要 --frames N</translation>
     </message>
     <message>
         <source>%1: no part.json (not the output of sweep --shard)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有 part.json（不是 sweep --shard 的输出）</translation>
     </message>
     <message>
         <source>%1: not a sweep part (kind &quot;sweep&quot;, shard [I, N], spec)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是参数扫描分片（kind &quot;sweep&quot;、shard [I, N]、spec）</translation>
     </message>
     <message>
         <source>%1: missing (incomplete sweep part)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：缺失（参数扫描分片不完整）</translation>
     </message>
     <message>
         <source>%1: truncated record</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：记录被截断</translation>
     </message>
     <message>
         <source>merge: no sweep parts given</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：未给出参数扫描分片</translation>
     </message>
     <message>
         <source>%1 and %2 are parts of different sweeps</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 和 %2 属于不同的参数扫描</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 is out of range</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：分片 %2/%3 超出范围</translation>
     </message>
     <message>
         <source>%1: shard %2/%3 given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：分片 %2/%3 给出了两次</translation>
     </message>
     <message>
         <source>merge: shard %1/%2 of the sweep is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：缺少参数扫描的分片 %1/%2</translation>
     </message>
     <message>
         <source>%1: the sweep&apos;s options no longer resolve the same way (plugin or parameters changed)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：参数扫描的选项解析结果已不同（插件或参数已更改）</translation>
     </message>
     <message>
         <source>merge: combination %1 appears in two parts</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：组合 %1 出现在两个分片中</translation>
     </message>
     <message>
         <source>merge: the parts hold %1 of %2 combinations</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：各分片共包含 %2 个组合中的 %1 个</translation>
     </message>
     <message>
         <source>%1: unreadable sweep record near &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;%2&apos; 附近的参数扫描记录无法读取</translation>
     </message>
     <message>
         <source>%1: a sweep of %2 %3, but the installed plugin is %4 %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：参数扫描使用的是 %2 %3，但已安装的插件为 %4 %5</translation>
     </message>
     <message>
         <source>--split %1: %2 has %3 frames, too few to split</source>
-        <translation type="unfinished"></translation>
+        <translation>--split %1：%2 只有 %3 帧，太少，无法拆分</translation>
     </message>
     <message>
         <source>sweep: give at least one --vary KEY=…</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep：请至少给出一个 --vary KEY=…</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: unknown parameter &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;：未知参数 &apos;%2&apos;</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;：值列表为空</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>--vary &apos;%1&apos;: &apos;%2&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>--vary &apos;%1&apos;：&apos;%2&apos; 被变化了两次</translation>
     </message>
     <message>
         <source>sweep: give --objective (e.g. objects.accuracy:CLASS); &apos;%1&apos; names no class</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep：请给出 --objective（例如 objects.accuracy:CLASS）；&apos;%1&apos; 未指定类别</translation>
     </message>
     <message>
         <source>--max-ms must be positive</source>
-        <translation type="unfinished"></translation>
+        <translation>--max-ms 必须为正数</translation>
     </message>
     <message>
         <source>--match-radius must be a positive number of metres</source>
-        <translation type="unfinished">--match-radius 必须是以米为单位的正数</translation>
+        <translation>--match-radius 必须是以米为单位的正数</translation>
     </message>
     <message>
         <source>--split must be a fraction between 0 and 1 (exclusive)</source>
-        <translation type="unfinished"></translation>
+        <translation>--split 必须是 0 到 1 之间的小数（不含 0 和 1）</translation>
     </message>
     <message>
         <source>--split and --validate exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--split 与 --validate 不能同时使用</translation>
     </message>
     <message>
         <source>the number of validated combinations must be at least 1</source>
-        <translation type="unfinished"></translation>
+        <translation>验证的组合数至少为 1</translation>
     </message>
     <message>
         <source>sweep: give at least one SOURCE</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep：请至少给出一个 SOURCE</translation>
     </message>
     <message>
         <source>--shard I/N needs 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard I/N 需要满足 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard is not supported with --search refine: each refinement step depends on every earlier result; shard a grid and refine unsharded</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard 不支持与 --search refine 一起使用：每个细化步骤都依赖之前的所有结果；请对网格分片，细化时不要分片</translation>
     </message>
     <message>
         <source>--shard is not supported with --validate or --split: validation needs the best of all combinations; validate the merged best.yaml with eval</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard 不支持与 --validate 或 --split 一起使用：验证需要所有组合中的最佳者；请用 eval 验证合并后的 best.yaml</translation>
     </message>
     <message>
         <source>sweep: more than %1 combinations; vary fewer values</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep：组合数超过 %1；请减少变化的值</translation>
     </message>
     <message>
         <source>%1: the work area of another sweep (other options); remove it or choose another --out</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：另一个参数扫描（选项不同）的工作区；请删除它或选择其他 --out</translation>
     </message>
     <message>
         <source>%1: does not belong to this sweep; remove the work area</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不属于此参数扫描；请删除该工作区</translation>
     </message>
     <message>
         <source>a range is LO:HI:STEP (three numbers)</source>
-        <translation type="unfinished"></translation>
+        <translation>范围格式为 LO:HI:STEP（三个数）</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is a %2 parameter: give a list of values, not a range</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 是 %2 参数：请给出值列表，而不是范围</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 不是%2</translation>
     </message>
     <message>
         <source>an integer</source>
-        <translation type="unfinished"></translation>
+        <translation>整数</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>数字</translation>
     </message>
     <message>
         <source>the step must be positive, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>步长必须为正数，而不是 %1</translation>
     </message>
     <message>
         <source>LO is greater than HI</source>
-        <translation type="unfinished"></translation>
+        <translation>LO 大于 HI</translation>
     </message>
     <message>
         <source>&apos;%1&apos; must stay within [%2, %3]</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 必须在 [%2, %3] 范围内</translation>
     </message>
     <message>
         <source>%1 values; at most %2 per parameter</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个值；每个参数最多 %2 个</translation>
     </message>
     <message>
         <source>expected KEY=V1,V2,… or KEY=LO:HI:STEP</source>
-        <translation type="unfinished"></translation>
+        <translation>应为 KEY=V1,V2,… 或 KEY=LO:HI:STEP</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished">未知参数 &apos;%1&apos;（已知参数：%2）</translation>
+        <translation>未知参数 &apos;%1&apos;（已知：%2）</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is varied twice</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 被变化了两次</translation>
     </message>
     <message>
         <source>empty list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>值列表为空</translation>
     </message>
     <message>
         <source>empty value in the list</source>
-        <translation type="unfinished"></translation>
+        <translation>列表中有空值</translation>
     </message>
     <message>
         <source>value &apos;%1&apos; given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>值 &apos;%1&apos; 给出了两次</translation>
     </message>
     <message>
         <source>--search &apos;%1&apos;: expected grid, random:N (N &gt;= 1, optionally random:N:SEED) or refine</source>
-        <translation type="unfinished"></translation>
+        <translation>--search &apos;%1&apos;：应为 grid、random:N（N &gt;= 1，可写为 random:N:SEED）或 refine</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: expected points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS or objects.f1:CLASS</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;：应为 points.f1:CLASS、points.iou:CLASS、objects.accuracy:CLASS 或 objects.f1:CLASS</translation>
     </message>
     <message>
         <source>--objective &apos;%1&apos;: &apos;%2&apos; is not a class of the class table</source>
-        <translation type="unfinished"></translation>
+        <translation>--objective &apos;%1&apos;：&apos;%2&apos; 不是类别表中的类别</translation>
     </message>
 </context>
 <context>
     <name>lb::TunePanel</name>
     <message>
         <source>Apply tuned parameters (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>应用调优后的参数 (%1)</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel to tune its parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>请在“算法”面板上选择插件以调优其参数。</translation>
     </message>
     <message>
         <source>%1 is not a parameter of the plugin on the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 不是“算法”面板上插件的参数</translation>
     </message>
     <message>
         <source>Choose a plugin on the Algorithm panel first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先在“算法”面板上选择插件。</translation>
     </message>
     <message>
         <source>Choose a parameter to vary.</source>
-        <translation type="unfinished"></translation>
+        <translation>请选择要变化的参数。</translation>
     </message>
     <message>
         <source>Open a source first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先打开数据源。</translation>
     </message>
     <message>
         <source>There is no frame on screen.</source>
-        <translation type="unfinished"></translation>
+        <translation>屏幕上没有帧。</translation>
     </message>
     <message numerus="yes">
         <source>Save the labels first: %n other frame(s) have unsaved edits.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>请先保存标签：另有 %n 帧存在未保存的编辑。</numerusform>
         </translation>
     </message>
     <message>
         <source>The session has no labeled frames yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>会话中尚无已标注的帧。</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>#</translation>
     </message>
     <message>
         <source>Mean ms</source>
-        <translation type="unfinished"></translation>
+        <translation>平均 ms</translation>
     </message>
     <message>
         <source>Note</source>
-        <translation type="unfinished"></translation>
+        <translation>备注</translation>
     </message>
     <message numerus="yes">
         <source>Running %n combination(s)…</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>正在运行 %n 个组合…</numerusform>
         </translation>
     </message>
     <message>
         <source>Canceling…</source>
-        <translation type="unfinished"></translation>
+        <translation>正在取消…</translation>
     </message>
     <message>
         <source>not eligible</source>
-        <translation type="unfinished"></translation>
+        <translation>不合格</translation>
     </message>
     <message>
         <source>best</source>
-        <translation type="unfinished"></translation>
+        <translation>最佳</translation>
     </message>
     <message>
         <source>%1 over two parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 随两个参数的变化</translation>
     </message>
     <message>
         <source>%1 against %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 与 %2 的关系</translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s. Best: %2 (%3 %4). Click a point or row to apply it.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 s 内完成 %n 个组合。最佳：%2（%3 %4）。单击某个点或某一行即可应用。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n combination(s) in %1 s; none is eligible (objective undefined or over the time budget).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 s 内完成 %n 个组合；没有合格的组合（优化指标未定义或超出时间预算）。</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Canceled after %n combination(s); nothing was applied or written.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>在 %n 个组合后取消；未应用或写入任何内容。</numerusform>
         </translation>
     </message>
     <message>
         <source>Combination %1 has not finished.</source>
-        <translation type="unfinished"></translation>
+        <translation>组合 %1 尚未完成。</translation>
     </message>
     <message>
         <source>The Algorithm panel shows another plugin than the sweep (%1).</source>
-        <translation type="unfinished"></translation>
+        <translation>“算法”面板显示的插件与参数扫描的插件 (%1) 不同。</translation>
     </message>
     <message>
         <source>The Algorithm panel already shows %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>“算法”面板已显示 %1。</translation>
     </message>
     <message>
         <source>Applied %1 (undo with Ctrl+Z here or the Undo button).</source>
-        <translation type="unfinished"></translation>
+        <translation>已应用 %1（可在此处按 Ctrl+Z 或单击“撤销”按钮撤销）。</translation>
     </message>
     <message>
         <source>Run a sweep first: there is no combination to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先运行参数扫描：没有可保存的组合。</translation>
     </message>
     <message>
         <source>Saved %1 as %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>已将 %1 保存为 %2。</translation>
     </message>
     <message>
         <source>Tune</source>
-        <translation type="unfinished"></translation>
+        <translation>调优</translation>
     </message>
     <message>
         <source>&amp;Algorithm</source>
-        <translation type="unfinished">算法(&amp;A)</translation>
+        <translation>算法(&amp;A)</translation>
     </message>
     <message>
         <source>&amp;Tune…</source>
-        <translation type="unfinished"></translation>
+        <translation>调优(&amp;T)…</translation>
     </message>
     <message>
         <source>Sweep one or two parameters and apply the best combination</source>
-        <translation type="unfinished"></translation>
+        <translation>扫描一个或两个参数并应用最佳组合</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
-        <translation type="unfinished">编辑(&amp;E)</translation>
+        <translation>编辑(&amp;E)</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>撤销</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>重做</translation>
     </message>
     <message>
         <source>&amp;Vary:</source>
-        <translation type="unfinished"></translation>
+        <translation>变化(&amp;V)：</translation>
     </message>
     <message>
         <source>&amp;And:</source>
-        <translation type="unfinished"></translation>
+        <translation>以及(&amp;A)：</translation>
     </message>
     <message>
         <source>Points F1</source>
-        <translation type="unfinished"></translation>
+        <translation>点 F1</translation>
     </message>
     <message>
         <source>Points IoU</source>
-        <translation type="unfinished"></translation>
+        <translation>点 IoU</translation>
     </message>
     <message>
         <source>Objects accuracy TP / (TP + FN + FP)</source>
-        <translation type="unfinished"></translation>
+        <translation>目标准确率 TP / (TP + FN + FP)</translation>
     </message>
     <message>
         <source>Objects F1</source>
-        <translation type="unfinished"></translation>
+        <translation>目标 F1</translation>
     </message>
     <message>
         <source>of</source>
-        <translation type="unfinished"></translation>
+        <translation>针对</translation>
     </message>
     <message>
         <source>&amp;Objective:</source>
-        <translation type="unfinished"></translation>
+        <translation>优化指标(&amp;O)：</translation>
     </message>
     <message>
         <source>Frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>屏幕上的帧</translation>
     </message>
     <message>
         <source>All frames of the source</source>
-        <translation type="unfinished"></translation>
+        <translation>数据源的所有帧</translation>
     </message>
     <message>
         <source>Labeled frames of the session</source>
-        <translation type="unfinished"></translation>
+        <translation>会话中已标注的帧</translation>
     </message>
     <message>
         <source>at most </source>
-        <translation type="unfinished"></translation>
+        <translation>最多 </translation>
     </message>
     <message>
         <source>Frames read from the source (all of a recording up to this; a simulator without a frame count needs it)</source>
-        <translation type="unfinished"></translation>
+        <translation>从数据源读取的帧数（录制内容最多读取到此值；没有帧数的仿真器需要设置此值）</translation>
     </message>
     <message>
         <source>&amp;Frames:</source>
-        <translation type="unfinished"></translation>
+        <translation>帧数(&amp;F)：</translation>
     </message>
     <message>
         <source>Grid (every combination)</source>
-        <translation type="unfinished"></translation>
+        <translation>网格（所有组合）</translation>
     </message>
     <message>
         <source>Refine (grid, then halve the steps around the best)</source>
-        <translation type="unfinished"></translation>
+        <translation>细化（先网格，再在最佳点附近将步长减半）</translation>
     </message>
     <message>
         <source>no time budget</source>
-        <translation type="unfinished"></translation>
+        <translation>无时间预算</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Combinations slower than this (mean total per frame) cannot be the best</source>
-        <translation type="unfinished"></translation>
+        <translation>比此值慢（每帧平均总耗时）的组合不能成为最佳</translation>
     </message>
     <message>
         <source>&amp;Search:</source>
-        <translation type="unfinished"></translation>
+        <translation>搜索(&amp;S)：</translation>
     </message>
     <message>
         <source>everything (e.g. channels&gt;=6 or range:0-30)</source>
-        <translation type="unfinished"></translation>
+        <translation>全部（例如 channels&gt;=6 或 range:0-30）</translation>
     </message>
     <message>
         <source>Regions of interest as for --roi, separated by spaces (their intersection is scored)</source>
-        <translation type="unfinished"></translation>
+        <translation>与 --roi 相同的感兴趣区域，以空格分隔（对其交集评分）</translation>
     </message>
     <message>
         <source>&amp;Region:</source>
-        <translation type="unfinished"></translation>
+        <translation>区域(&amp;R)：</translation>
     </message>
     <message>
         <source>&amp;Run Sweep</source>
-        <translation type="unfinished"></translation>
+        <translation>运行参数扫描(&amp;R)</translation>
     </message>
     <message>
         <source>Run every combination on the frames (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>在这些帧上运行所有组合 (Enter)</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished">取消</translation>
+        <translation>取消</translation>
     </message>
     <message>
         <source>Stop the sweep; nothing is applied or written (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>停止参数扫描；不应用也不写入任何内容 (Esc)</translation>
     </message>
     <message>
         <source>%v / %m</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m</translation>
     </message>
     <message>
         <source>Click a point or a cell to apply that combination</source>
-        <translation type="unfinished"></translation>
+        <translation>单击某个点或单元格以应用该组合</translation>
     </message>
     <message>
         <source>Click a row to apply that combination to the Algorithm panel</source>
-        <translation type="unfinished"></translation>
+        <translation>单击某一行以将该组合应用到“算法”面板</translation>
     </message>
     <message>
         <source>Save as &amp;Preset…</source>
-        <translation type="unfinished"></translation>
+        <translation>另存为预设(&amp;P)…</translation>
     </message>
     <message>
         <source>Write the selected combination (else the best) as a preset YAML</source>
-        <translation type="unfinished"></translation>
+        <translation>将所选组合（否则为最佳组合）写入为预设 YAML</translation>
     </message>
     <message>
         <source>Undo %1 (Ctrl+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>撤销 %1 (Ctrl+Z)</translation>
     </message>
     <message>
         <source>Redo %1 (Ctrl+Shift+Z)</source>
-        <translation type="unfinished"></translation>
+        <translation>重做 %1 (Ctrl+Shift+Z)</translation>
     </message>
     <message>
         <source>Save preset</source>
-        <translation type="unfinished">保存预设</translation>
+        <translation>保存预设</translation>
     </message>
     <message>
         <source>Presets (*.yaml)</source>
-        <translation type="unfinished">预设 (*.yaml)</translation>
+        <translation>预设 (*.yaml)</translation>
     </message>
     <message>
         <source>%1: a live source can only be tuned on the frame on screen</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：实时数据源只能在屏幕上的帧上调优</translation>
     </message>
     <message>
         <source>the frame on screen has no labels to score against</source>
-        <translation type="unfinished"></translation>
+        <translation>屏幕上的帧没有可用于评分的标签</translation>
     </message>
     <message>
         <source>%1: an unbounded source needs a frame limit</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无界数据源需要帧数上限</translation>
     </message>
 </context>
 <context>
     <name>lb::TuneVaryRow</name>
     <message>
         <source>Range</source>
-        <translation type="unfinished"></translation>
+        <translation>范围</translation>
     </message>
     <message>
         <source>List</source>
-        <translation type="unfinished"></translation>
+        <translation>列表</translation>
     </message>
     <message>
         <source>A range from low to high (inclusive) in steps, or a list of values</source>
-        <translation type="unfinished"></translation>
+        <translation>从低到高（含）按步长取值的范围，或值列表</translation>
     </message>
     <message>
         <source>Lowest value</source>
-        <translation type="unfinished"></translation>
+        <translation>最小值</translation>
     </message>
     <message>
         <source>Highest value (included when the steps reach it)</source>
-        <translation type="unfinished"></translation>
+        <translation>最大值（步长恰好到达时包含在内）</translation>
     </message>
     <message>
         <source>Step between values</source>
-        <translation type="unfinished"></translation>
+        <translation>值之间的步长</translation>
     </message>
     <message>
         <source>values, comma-separated</source>
-        <translation type="unfinished"></translation>
+        <translation>值，以逗号分隔</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>至</translation>
     </message>
     <message>
         <source>step</source>
-        <translation type="unfinished"></translation>
+        <translation>步长</translation>
     </message>
     <message>
         <source>— none —</source>
-        <translation type="unfinished"></translation>
+        <translation>— 无 —</translation>
     </message>
     <message numerus="yes">
         <source>%n value(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个值</numerusform>
         </translation>
     </message>
 </context>
@@ -5671,11 +5671,11 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>%1: a VLS-128 calibration needs 128 entries under lasers:</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：VLS-128 标定需要在 lasers: 下有 128 个条目</translation>
     </message>
     <message>
         <source>%1: laser_id %2 is out of range or repeated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：laser_id %2 超出范围或重复</translation>
     </message>
 </context>
 <context>
@@ -6149,315 +6149,315 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Velodyne model: vlp16, vlp16_hires, hdl32e, vlp32c or vls128 (bags only).</source>
-        <translation type="unfinished"></translation>
+        <translation>Velodyne 型号：vlp16、vlp16_hires、hdl32e、vlp32c 或 vls128（仅限 bag）。</translation>
     </message>
     <message>
         <source>--model: &apos;%1&apos; must be vlp16, vlp16_hires, hdl32e, vlp32c or vls128</source>
-        <translation type="unfinished"></translation>
+        <translation>--model：&apos;%1&apos; 必须是 vlp16、vlp16_hires、hdl32e、vlp32c 或 vls128</translation>
     </message>
     <message>
         <source>%1: --shard needs a recording or simulated source, not a live stream</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：--shard 需要录制的或仿真的数据源，而不是实时流</translation>
     </message>
     <message>
         <source>throughput: %1 frames/s, %2 points/s (from the mean wall time of the whole call)</source>
-        <translation type="unfinished"></translation>
+        <translation>吞吐量：%1 帧/s，%2 点/s（根据整个调用的平均墙钟时间）</translation>
     </message>
     <message>
         <source>processor time: %1 ms per call (mean, all threads), %2 x the wall time</source>
-        <translation type="unfinished"></translation>
+        <translation>处理器时间：每次调用 %1 ms（平均值，所有线程），为墙钟时间的 %2 倍</translation>
     </message>
     <message>
         <source>--messages must be points or packets</source>
-        <translation type="unfinished"></translation>
+        <translation>--messages 必须是 points 或 packets</translation>
     </message>
     <message>
         <source>convert: --messages packets needs a pcap capture as input (a bag is converted as points)</source>
-        <translation type="unfinished"></translation>
+        <translation>convert：--messages packets 需要 pcap 捕获文件作为输入（bag 按点转换）</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 packets in %4 VelodyneScan messages</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2：%4 条 VelodyneScan 消息中共 %3 个数据包</translation>
     </message>
     <message>
         <source>%1 -&gt; %2: %3 frames, %4 points (PointCloud2 on /points)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 -&gt; %2：%3 帧，%4 个点（/points 上的 PointCloud2）</translation>
     </message>
     <message>
         <source>Output format: pcd, ply, las, bin, csv, mcap, or hdf5 (one file OUT.h5).</source>
-        <translation type="unfinished"></translation>
+        <translation>输出格式：pcd、ply、las、bin、csv、mcap 或 hdf5（单个文件 OUT.h5）。</translation>
     </message>
     <message>
         <source>MCAP only: points (PointCloud2 per frame) or packets (VelodyneScan, captures only; their default).</source>
-        <translation type="unfinished"></translation>
+        <translation>仅限 MCAP：points（每帧一条 PointCloud2）或 packets（VelodyneScan，仅限捕获文件；为其默认值）。</translation>
     </message>
     <message>
         <source>convert: --messages applies to --format mcap only</source>
-        <translation type="unfinished"></translation>
+        <translation>convert：--messages 仅适用于 --format mcap</translation>
     </message>
     <message>
         <source>With --shard: the part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>使用 --shard 时：供 &apos;lidarbench-cli merge&apos; 使用的分片目录。</translation>
     </message>
     <message>
         <source>Write the plots (stage times, TP/FN/FP per frame, object map) as PNGs into DIR; a Markdown report embeds them.</source>
-        <translation type="unfinished"></translation>
+        <translation>将图表（阶段耗时、每帧 TP/FN/FP、目标分布图）以 PNG 写入 DIR；Markdown 报告会嵌入这些图表。</translation>
     </message>
     <message>
         <source>Score every class (default: only the classes the plugin declares it predicts).</source>
-        <translation type="unfinished"></translation>
+        <translation>为所有类别评分（默认：仅评插件声明其预测的类别）。</translation>
     </message>
     <message>
         <source>eval: --shard I/N and --out DIR go together (--out is the part directory)</source>
-        <translation type="unfinished"></translation>
+        <translation>eval：--shard I/N 与 --out DIR 必须一起使用（--out 为分片目录）</translation>
     </message>
     <message>
         <source>Output directory for the merged result (must not exist yet).</source>
-        <translation type="unfinished"></translation>
+        <translation>合并结果的输出目录（必须尚不存在）。</translation>
     </message>
     <message>
         <source>merge: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：必须指定 --out DIR</translation>
     </message>
     <message>
         <source>%1: already exists; merge writes a new directory</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：已存在；merge 会写入新目录</translation>
     </message>
     <message>
         <source>merge: %1 is a sweep part, but this build has no sweep support</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 是参数扫描分片，但此构建不支持参数扫描</translation>
     </message>
     <message>
         <source>%1/part.json: unknown kind &apos;%2&apos; (eval, run or sweep)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json：未知的 kind &apos;%2&apos;（eval、run 或 sweep）</translation>
     </message>
     <message>
         <source>merged %1 %2 parts -&gt; %3</source>
-        <translation type="unfinished"></translation>
+        <translation>已合并 %1 的 %2 个分片 -&gt; %3</translation>
     </message>
     <message>
         <source>pcap, or mcap (VelodyneScan messages, one per rotation); default from the extension.</source>
-        <translation type="unfinished"></translation>
+        <translation>pcap 或 mcap（VelodyneScan 消息，每转一条）；默认由扩展名决定。</translation>
     </message>
     <message>
         <source>record: --format must be pcap or mcap</source>
-        <translation type="unfinished"></translation>
+        <translation>record：--format 必须是 pcap 或 mcap</translation>
     </message>
     <message>
         <source>%1: no data packets were received</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未收到任何数据包</translation>
     </message>
     <message>
         <source>Frame format: pcd (default), las, bin, csv, ply, pcap (Velodyne sensors), hdf5 (--out is one file) or range (16-bit PNG range, intensity and label images).</source>
-        <translation type="unfinished"></translation>
+        <translation>帧格式：pcd（默认）、las、bin、csv、ply、pcap（Velodyne 传感器）、hdf5（--out 为单个文件）或 range（16 位 PNG 距离、强度和标签图像）。</translation>
     </message>
     <message>
         <source>Sensor: vlp16, vlp16_hires, hdl32e, hdl64e, vlp32c, os128, hokuyo_urg04lx, mems_40x30 or a sensor .yaml file.</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器：vlp16、vlp16_hires、hdl32e、hdl64e、vlp32c、os128、hokuyo_urg04lx、mems_40x30 或传感器 .yaml 文件。</translation>
     </message>
     <message>
         <source>simulate: --format must be pcd, las, bin, csv, ply, pcap, hdf5 or range</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate：--format 必须是 pcd、las、bin、csv、ply、pcap、hdf5 或 range</translation>
     </message>
     <message>
         <source>--shard &apos;%1&apos;: expected I/N with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard &apos;%1&apos;：应为 I/N，且 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>ETA %1</source>
-        <translation type="unfinished"></translation>
+        <translation>预计剩余 %1</translation>
     </message>
     <message>
         <source>%1: %2 combinations evaluated (%3 read back from an interrupted run), objective %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：已评估 %2 个组合（其中 %3 个从中断的运行中读回），优化指标 %4</translation>
     </message>
     <message>
         <source>no eligible combination (objective undefined or over --max-ms); no best.yaml</source>
-        <translation type="unfinished"></translation>
+        <translation>没有合格的组合（优化指标未定义或超出 --max-ms）；未生成 best.yaml</translation>
     </message>
     <message>
         <source>best: %1  objective %2  mean %3 ms per frame</source>
-        <translation type="unfinished"></translation>
+        <translation>最佳：%1  优化指标 %2  每帧平均 %3 ms</translation>
     </message>
     <message>
         <source>combination</source>
-        <translation type="unfinished"></translation>
+        <translation>组合</translation>
     </message>
     <message>
         <source>parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>参数</translation>
     </message>
     <message>
         <source>train</source>
-        <translation type="unfinished"></translation>
+        <translation>训练</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>验证</translation>
     </message>
     <message>
         <source>gap</source>
-        <translation type="unfinished"></translation>
+        <translation>差距</translation>
     </message>
     <message>
         <source>Train vs validation (%1):</source>
-        <translation type="unfinished"></translation>
+        <translation>训练与验证对比 (%1)：</translation>
     </message>
     <message>
         <source>written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入：%1</translation>
     </message>
     <message>
         <source>Vary a parameter (repeatable): KEY=V1,V2,... or KEY=LO:HI:STEP (inclusive).</source>
-        <translation type="unfinished"></translation>
+        <translation>变化一个参数（可重复）：KEY=V1,V2,... 或 KEY=LO:HI:STEP（含端点）。</translation>
     </message>
     <message>
         <source>grid (all combinations, default), random:N[:SEED] (N seeded samples) or refine (grid, then coordinate descent from the best point halving the steps).</source>
-        <translation type="unfinished"></translation>
+        <translation>grid（所有组合，默认）、random:N[:SEED]（N 个带种子的随机样本）或 refine（先网格，再从最佳点开始坐标下降并将步长减半）。</translation>
     </message>
     <message>
         <source>What best means: points.f1:CLASS, points.iou:CLASS, objects.accuracy:CLASS (TP/(TP+FN+FP)) or objects.f1:CLASS.</source>
-        <translation type="unfinished"></translation>
+        <translation>“最佳”的含义：points.f1:CLASS、points.iou:CLASS、objects.accuracy:CLASS（TP/(TP+FN+FP)）或 objects.f1:CLASS。</translation>
     </message>
     <message>
         <source>Combinations whose mean total time per frame exceeds MS are not eligible.</source>
-        <translation type="unfinished"></translation>
+        <translation>每帧平均总耗时超过 MS 的组合不合格。</translation>
     </message>
     <message>
         <source>Use the first N frames of each source.</source>
-        <translation type="unfinished"></translation>
+        <translation>使用每个数据源的前 N 帧。</translation>
     </message>
     <message>
         <source>Score the best combinations on these held-out sources (all up to the next option).</source>
-        <translation type="unfinished"></translation>
+        <translation>在这些留出的数据源上为最佳组合评分（直到下一个选项之前的所有数据源）。</translation>
     </message>
     <message>
         <source>Train on the first fraction F of each source&apos;s frames, validate on the rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>在每个数据源帧的前 F 比例上训练，在其余帧上验证。</translation>
     </message>
     <message>
         <source>How many of the best combinations to validate (default 5).</source>
-        <translation type="unfinished"></translation>
+        <translation>要验证的最佳组合数量（默认 5）。</translation>
     </message>
     <message>
         <source>Run only the I-th of N disjoint parts of the combinations.</source>
-        <translation type="unfinished"></translation>
+        <translation>只运行组合的 N 个不相交部分中的第 I 个。</translation>
     </message>
     <message>
         <source>Worker threads (default: all cores).</source>
-        <translation type="unfinished"></translation>
+        <translation>工作线程数（默认：所有核心）。</translation>
     </message>
     <message>
         <source>Do not let plugins reuse unchanged stages between combinations (for measurements).</source>
-        <translation type="unfinished"></translation>
+        <translation>不允许插件在组合之间复用未更改的阶段（用于测量）。</translation>
     </message>
     <message>
         <source>Output directory.</source>
-        <translation type="unfinished"></translation>
+        <translation>输出目录。</translation>
     </message>
     <message>
         <source>Print a JSON summary on standard output.</source>
-        <translation type="unfinished"></translation>
+        <translation>在标准输出上打印 JSON 摘要。</translation>
     </message>
     <message>
         <source>sweep: --out DIR is required</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep：必须指定 --out DIR</translation>
     </message>
     <message>
         <source>sweep: plots skipped (this build has no offscreen renderer)</source>
-        <translation type="unfinished"></translation>
+        <translation>sweep：已跳过图表（此构建没有离屏渲染器）</translation>
     </message>
     <message>
         <source>%1: eval --plots needs the offscreen renderer (this build has LB_BUILD_RENDER=OFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：eval --plots 需要离屏渲染器（此构建使用了 LB_BUILD_RENDER=OFF）</translation>
     </message>
     <message>
         <source>SOURCE is a file (pcd, ply, las, csv/xyz/txt, KITTI bin, pcap, HDF5), a dataset root, a ROS 2 bag (bag:PATH[?topic=NAME&amp;...], a bag folder, .db3 or .mcap), udp://ADDR:PORT or sim:NAME[?key=value&amp;...].</source>
-        <translation type="unfinished"></translation>
+        <translation>SOURCE 可以是文件（pcd、ply、las、csv/xyz/txt、KITTI bin、pcap、HDF5）、数据集根目录、ROS 2 bag（bag:PATH[?topic=NAME&amp;...]、bag 文件夹、.db3 或 .mcap）、udp://ADDR:PORT 或 sim:NAME[?key=value&amp;...]。</translation>
     </message>
     <message>
         <source>%1: malformed frame evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：帧评估格式错误</translation>
     </message>
     <message>
         <source>%1: a frame evaluation has no frame index</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：某个帧评估没有帧索引</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were scored with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 和 %2 使用不同的类别表 (classes.yaml) 评分</translation>
     </message>
     <message>
         <source>merge: %1 and %2 were written with different class tables (classes.yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 和 %2 使用不同的类别表 (classes.yaml) 写入</translation>
     </message>
     <message>
         <source>merge: %1 is in two parts (%2 and %3); run parts hold disjoint frames</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 位于两个分片中（%2 和 %3）；run 的各分片包含互不相交的帧</translation>
     </message>
     <message>
         <source>%1: is a directory; --format hdf5 writes one file (e.g. out.h5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：是一个目录；--format hdf5 写入单个文件（例如 out.h5）</translation>
     </message>
     <message>
         <source>%1: timing state lacks &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：耗时状态缺少 &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1/part.json: &apos;shard&apos; must be [I, N] with 0 &lt;= I &lt; N</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json：&apos;shard&apos; 必须为 [I, N]，且 0 &lt;= I &lt; N</translation>
     </message>
     <message>
         <source>--shard: &apos;%1&apos; must be I/N with 0 &lt;= I &lt; N (the I-th of N parts, counted from 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>--shard：&apos;%1&apos; 必须为 I/N，且 0 &lt;= I &lt; N（N 个分片中的第 I 个，从 0 开始计数）</translation>
     </message>
     <message>
         <source>Process only part I of N (0-based; contiguous blocks of frames) and write a part directory for &apos;lidarbench-cli merge&apos;.</source>
-        <translation type="unfinished"></translation>
+        <translation>只处理 N 个分片中的第 I 个（从 0 开始；连续的帧块），并写入供 &apos;lidarbench-cli merge&apos; 使用的分片目录。</translation>
     </message>
     <message>
         <source>%1: not a JSON object (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是 JSON 对象（%2）</translation>
     </message>
     <message>
         <source>%1: not a part directory (no part.json; write parts with --shard I/N)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是分片目录（没有 part.json；请用 --shard I/N 写入分片）</translation>
     </message>
     <message>
         <source>merge: %1 is a part of &apos;%2&apos; but %3 is a part of &apos;%4&apos;; merge parts of one command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 是 &apos;%2&apos; 的分片，但 %3 是 &apos;%4&apos; 的分片；请合并同一命令的分片</translation>
     </message>
     <message>
         <source>merge: %1 is shard %2 but %3 is shard %4; the parts of one command share N</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 是分片 %2，但 %3 是分片 %4；同一命令的各分片具有相同的 N</translation>
     </message>
     <message>
         <source>merge: %1 and %2 are parts of different commands (&apos;%3&apos; differs)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：%1 和 %2 是不同命令的分片（&apos;%3&apos; 不同）</translation>
     </message>
     <message>
         <source>%1/part.json: its frame range is not that of shard %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/part.json：其帧范围与分片 %2 的不符</translation>
     </message>
     <message>
         <source>merge: shard %1 is given twice (%2 and %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：分片 %1 给出了两次（%2 和 %3）</translation>
     </message>
     <message>
         <source>merge: shard(s) %1 missing; merge needs all %2 parts of the command</source>
-        <translation type="unfinished"></translation>
+        <translation>merge：缺少分片 %1；merge 需要该命令的全部 %2 个分片</translation>
     </message>
     <message>
         <source>%1: a timing stage has no id</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：某个耗时阶段没有 id</translation>
     </message>
     <message>
         <source>%1: stage point counts must be [stage, points] pairs</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：阶段点数必须是 [stage, points] 对</translation>
     </message>
     <message>
         <source>%1: the part was made by %2 %3 but this installation has version %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：该分片由 %2 %3 生成，但本安装的版本为 %4</translation>
     </message>
 </context>
 <context>
@@ -6500,15 +6500,15 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Tune thresholds: score every combination of varied parameters like eval, pick the best.</source>
-        <translation type="unfinished"></translation>
+        <translation>调优阈值：像 eval 一样为变化参数的每个组合评分，并选出最佳组合。</translation>
     </message>
     <message>
         <source>Describe a source: a bag&apos;s topics, types, message counts and time span; frames, rate and counters of any other.</source>
-        <translation type="unfinished"></translation>
+        <translation>描述数据源：bag 的话题、类型、消息数和时间跨度；其他数据源的帧、速率和计数器。</translation>
     </message>
     <message>
         <source>Combine the part directories of a sharded eval, run or sweep (--shard I/N) into one result.</source>
-        <translation type="unfinished"></translation>
+        <translation>将分片运行的 eval、run 或 sweep（--shard I/N）的分片目录合并为一个结果。</translation>
     </message>
 </context>
 <context>
@@ -6642,19 +6642,19 @@ Recover them? Recovered labels are shown, not saved, until you save them.</sourc
     </message>
     <message>
         <source>Labels: class (ground truth)</source>
-        <translation type="unfinished"></translation>
+        <translation>标签：类别（真值）</translation>
     </message>
     <message>
         <source>Labels: class (from the file)</source>
-        <translation type="unfinished"></translation>
+        <translation>标签：类别（来自文件）</translation>
     </message>
     <message>
         <source>Algorithm output: predicted class</source>
-        <translation type="unfinished"></translation>
+        <translation>算法输出：预测类别</translation>
     </message>
     <message>
         <source>Errors: algorithm output vs labels</source>
-        <translation type="unfinished"></translation>
+        <translation>错误：算法输出与标签对比</translation>
     </message>
 </context>
 </TS>
