@@ -110,6 +110,9 @@ EvalOptions optionsFrom(const QJsonObject& state) {
   EvalOptions options;
   options.matchRadius = state.value(QStringLiteral("match_radius")).toDouble(kDefaultMatchRadius);
   options.roi = RegionOfInterest(specs, sensorFrom(state.value(QStringLiteral("sensor"))), segment);
+  // Absent or empty: every class was scored (--all-classes, or a plugin that declares no classes).
+  for (const QJsonValue& c : state.value(QStringLiteral("scored_classes")).toArray())
+    options.scoredClasses.push_back(static_cast<uint16_t>(c.toInt()));
   return options;
 }
 
@@ -124,11 +127,14 @@ void writeEvalPart(const std::string& outDir, const EvalPartInput& in) {
   }
   QJsonArray roi;
   for (const RoiSpec& s : ev.options().roi.specs()) roi.append(q(s.text));
+  QJsonArray scored;
+  for (uint16_t c : ev.options().scoredClasses) scored.append(int(c));
   const ChannelSegment& seg = ev.options().roi.segment();
   const QJsonObject state{{QStringLiteral("roi"), roi},
                           {QStringLiteral("match_radius"), ev.options().matchRadius},
                           {QStringLiteral("channel_segment"), QJsonArray{seg.zLow, seg.zHigh}},
                           {QStringLiteral("sensor"), sensorJson(ev.options().roi.sensor())},
+                          {QStringLiteral("scored_classes"), scored},
                           {QStringLiteral("timing"), timingState(ev.timing())},
                           {QStringLiteral("frames"), frames}};
   const EvalReportInput report{ev, in.setup.parameters, in.classes, in.source};

@@ -478,7 +478,8 @@ class TestLabelGui : public QObject {
       std::filesystem::create_directories(out);
       plot.save(QString::fromStdString(out) + QLatin1Char('/') + QFileInfo(files[k]).fileName());
     }
-    QCOMPARE(labels()->plotsPanel()->stageTimes()->chart().size(), size_t(1));   // the plugin's one stage
+    // The plugin's one stage and the time outside it (other).
+    QCOMPARE(labels()->plotsPanel()->stageTimes()->chart().size(), size_t(2));
     QCOMPARE(labels()->plotsPanel()->frameCounts()->chart().size(), size_t(1));  // one frame
     QCOMPARE(labels()->plotsPanel()->objectMap()->chart().size(), size_t(0));    // a point-level plugin
     const std::string json = readFileText(files[0].toStdString());

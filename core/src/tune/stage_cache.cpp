@@ -92,7 +92,7 @@ std::shared_ptr<const void> StageCache::reuseErased(
     }
     entry = slot;
   }
-  if (entry->type != type) throw Error("internal: stage cache entry '" + key + "' holds another type");
+  if (entry->type != type) throw Error("internal: stage cache entry '" + key + "' holds another type");  // i18n-ok: internal
   if (!owner) {
     std::shared_ptr<const void> value = entry->value.get();  // rethrows the owner's exception
     for (const StageTiming& t : entry->timings) ctx.record(t.id, t.ns);

@@ -273,7 +273,7 @@ std::string SweepRunner::fingerprint() const {
 }
 
 const SweepFrames& SweepRunner::frames() const {
-  if (!d_->train) throw Error("internal: sweep frames not loaded");
+  if (!d_->train) throw Error("internal: sweep frames not loaded");  // i18n-ok: internal
   return *d_->train;
 }
 
@@ -301,9 +301,12 @@ Scores SweepRunner::Impl::score(const std::vector<ParameterValue>& values, const
   const ParameterValues params = info.schema.complete(withVaried(base, spec, values));
   // A fresh instance per combination: a plugin may keep state between frames, as in one eval run.
   std::unique_ptr<Algorithm> algorithm = PluginRegistry::instance().create(info.id);
+  // The classes eval scores by default (the plugin's predicted ones), plus the objective's class.
+  std::vector<uint16_t> scored = predictedClassIds(info, frames.classes);
+  if (!scored.empty() && std::find(scored.begin(), scored.end(), objective.classId) == scored.end())
+    scored.push_back(objective.classId);
   std::vector<Evaluator> evaluators;
-  for (const SweepFrameGroup& g : frames.groups)
-    evaluators.emplace_back(info, EvalOptions{spec.matchRadius, g.roi});
+  for (const SweepFrameGroup& g : frames.groups) evaluators.emplace_back(info, EvalOptions{spec.matchRadius, g.roi, scored});
   RunContext ctx(cancel);
   for (size_t f = 0; f < frames.frames.size(); ++f) {
     if (cancel && cancel->load()) throw Cancelled();
