@@ -4,24 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "split_mix64.h"
+
 namespace lb::plugin {
 namespace {
-
-// SplitMix64: tiny, seedable and the same on every platform (std distributions are not).
-class SplitMix64 {
- public:
-  explicit SplitMix64(uint64_t seed) : state_(seed) {}
-  uint64_t next() {
-    uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  size_t below(size_t n) { return static_cast<size_t>(next() % n); }
-
- private:
-  uint64_t state_;
-};
 
 std::optional<Plane> planeFromNormal(double nx, double ny, double nz, double px, double py, double pz) {
   const double norm = std::sqrt(nx * nx + ny * ny + nz * nz);

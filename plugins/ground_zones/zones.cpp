@@ -6,6 +6,8 @@
 #include <optional>
 #include <span>
 
+#include "split_mix64.h"
+
 namespace lb::plugin {
 namespace {
 
@@ -96,20 +98,14 @@ std::optional<ZoneSegmenter::Pca> ZoneSegmenter::levellingPlane() const {
   if (sample.size() < 50) return std::nullopt;
   const float minUp = static_cast<float>(std::cos(o_.maxTiltDeg * kPi / 180.0));
   const float band = 0.15f, below = 0.5f;
-  uint64_t state = 0x9E3779B97F4A7C15ull;
-  auto next = [&state]() {  // SplitMix64: repeatable, thread-safe per call
-    uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  };
+  SplitMix64 rng(0x9E3779B97F4A7C15ull);  // a fixed seed: the same levelling on every run
   Eigen::Vector3f bestN(0, 0, 1);
   float bestD = 0;
   long bestScore = 0;
   const size_t m = sample.size();
   int needed = kLevelIterations;
   for (int it = 0; it < needed && it < kLevelIterations; ++it) {
-    const uint32_t a = sample[next() % m], b = sample[next() % m], c = sample[next() % m];
+    const uint32_t a = sample[rng.below(m)], b = sample[rng.below(m)], c = sample[rng.below(m)];
     const Eigen::Vector3f pa(x_[a], y_[a], z_[a]), pb(x_[b], y_[b], z_[b]), pc(x_[c], y_[c], z_[c]);
     Eigen::Vector3f n = (pb - pa).cross(pc - pa);
     const float len = n.norm();
