@@ -67,6 +67,24 @@ void addFrameOptions(QCommandLineParser& parser) {
                     QStringLiteral("S")});
 }
 
+void addScoringOptions(QCommandLineParser& parser) {
+  parser.addOption(
+      {QStringLiteral("match-radius"),
+       QCoreApplication::translate("lb::cli", "Object match radius on the XY plane (default 0.25 m)."),
+       QStringLiteral("M")});
+  parser.addOption(
+      {QStringLiteral("roi"),
+       QCoreApplication::translate("lb::cli",
+                                   "Region of interest (repeatable, intersection): range:MIN-MAX, "
+                                   "box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX or channels>=N."),
+       QStringLiteral("SPEC")});
+  parser.addOption(
+      {QStringLiteral("channel-segment"),
+       QCoreApplication::translate(
+           "lb::cli", "Vertical segment of channels>=N, metres above the ground (default 0,0.7)."),
+       QStringLiteral("ZLOW,ZHIGH")});
+}
+
 void addDecoderOptions(QCommandLineParser& parser) {
   parser.addOption(
       {QStringLiteral("return"),

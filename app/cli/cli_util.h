@@ -34,6 +34,7 @@ const CommandSpec& specOf(const char* name);
 void addAlgorithmOptions(QCommandLineParser& parser);  // --set (repeatable), --preset
 void addFrameOptions(QCommandLineParser& parser);      // --frames, --seconds
 void addDecoderOptions(QCommandLineParser& parser);    // --return --model --cut-angle --min-range --max-range
+void addScoringOptions(QCommandLineParser& parser);  // --match-radius, --roi, --channel-segment (eval, sweep)
 SourceOptions sourceOptions(const QCommandLineParser& parser);
 AlgorithmSetup algorithmFrom(const QCommandLineParser& parser, const std::string& id);
 // --frames N (≥ 1) or nullopt.

@@ -45,15 +45,7 @@ int runEval(const QStringList& args) {
   addAlgorithmOptions(parser);
   addFrameOptions(parser);
   addDecoderOptions(parser);
-  parser.addOption({QStringLiteral("match-radius"),
-                    tr("Object match radius on the XY plane (default 0.25 m)."), QStringLiteral("M")});
-  parser.addOption({QStringLiteral("roi"),
-                    tr("Region of interest (repeatable, intersection): range:MIN-MAX, "
-                       "box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX or channels>=N."),
-                    QStringLiteral("SPEC")});
-  parser.addOption({QStringLiteral("channel-segment"),
-                    tr("Vertical segment of channels>=N, metres above the ground (default 0,0.7)."),
-                    QStringLiteral("ZLOW,ZHIGH")});
+  addScoringOptions(parser);
   parser.addOption({QStringLiteral("sensor"),
                     tr("Sensor model for channels>=N (vlp16, vlp16_hires, hdl32e, vlp32c, ...)."),
                     QStringLiteral("NAME")});

@@ -208,15 +208,7 @@ int runSweep(const QStringList& rawArgs) {
   parser.addOption(
       {QStringLiteral("frames"), tr("Use the first N frames of each source."), QStringLiteral("N")});
   addDecoderOptions(parser);
-  parser.addOption({QStringLiteral("match-radius"),
-                    tr("Object match radius on the XY plane (default 0.25 m)."), QStringLiteral("M")});
-  parser.addOption({QStringLiteral("roi"),
-                    tr("Region of interest (repeatable, intersection): range:MIN-MAX, "
-                       "box:XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX or channels>=N."),
-                    QStringLiteral("SPEC")});
-  parser.addOption({QStringLiteral("channel-segment"),
-                    tr("Vertical segment of channels>=N, metres above the ground (default 0,0.7)."),
-                    QStringLiteral("ZLOW,ZHIGH")});
+  addScoringOptions(parser);
   parser.addOption({QStringLiteral("validate"),
                     tr("Score the best combinations on these held-out sources (all up to the next option)."),
                     QStringLiteral("SOURCE")});
